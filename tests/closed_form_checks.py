@@ -148,7 +148,8 @@ def check_round_trip(robot: Robot, q: np.ndarray, T: np.ndarray, sol: IKSolution
     """The generating joints among the exact solutions (MATCH_ATOL), every exact solution within
     FK_CHECK_RTOL of the pose, least-squares slots not reaching it, slots consistent."""
     n = q.shape[0]
-    assert sol.q.shape == (n, 8, 6)
+    # 8 slots for an exact family member; a calibrated one (refined, general fallback) has 16
+    assert sol.q.shape[0] == n and sol.q.shape[2] == 6 and sol.q.shape[1] in (8, 16)
     d = np.where(sol.exact, joint_distance(sol.q, q), np.inf).min(axis=-1)
     worst = int(np.argmax(d))
     assert d[worst] <= MATCH_ATOL, (

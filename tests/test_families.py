@@ -138,14 +138,20 @@ def test_calibrated_arm_every_axis_tilted(name: str) -> None:
     assert check_refined_round_trip(robot, Family.OFFSET_WRIST, rng, 500) == 1.0
 
 
-def test_calibrated_arm_far_from_ideal_flags_what_it_misses() -> None:
+def test_calibrated_arm_far_from_ideal_falls_back_to_the_general_solver() -> None:
     """Every axis off by 1e-3 rad and every point by 1e-3 of reach (a poorly built arm): near
-    double singularities the true model's solutions move far from the ideal model's, some
-    branches do not converge (flagged unconverged, never exact) and about 0.5% of poses lose the
-    generating joints (measured: 12 of 5,000 on the GSK-RB20). What is returned is never wrong."""
+    double singularities the true model's solutions move far from the ideal model's and some
+    branches do not converge. Those poses go to the general 6R solver on the true model: no
+    branch is left unconverged and the generating joints are found (refinement alone lost them
+    in 12 of 5,000 poses; with the fallback 0 of 5,000, seed 42). The result has 16 slots."""
     rng = np.random.default_rng(42)
     robot = calibrated(catalog.load("gsk-rb20"), 1e-3, 1e-3, rng)
-    assert check_refined_round_trip(robot, Family.OFFSET_WRIST, rng, 1000) >= 0.99
+    assert check_refined_round_trip(robot, Family.OFFSET_WRIST, rng, 1000) >= 0.999
+    q = rng.uniform(-math.pi, math.pi, (1000, 6))
+    sols = robot.ik(robot.fk(q))
+    assert sols.q.shape == (1000, 16, 6)
+    assert not sols.unconverged.any()
+    assert recovered(robot, q, sols).mean() >= 0.999
 
 
 def test_ideal_model_is_exact_and_close() -> None:

@@ -62,7 +62,11 @@ def _build(robot: Robot, match: Classification) -> Solver:
     # the reversed chain's length scale), and the robot itself when nothing is off.
     model = ideal_model(robot, match)
     solver: Solver = ReversedSolver(model, make) if match.reversed else make(model)
-    return solver if match.exact else RefinedSolver(robot, model, solver, match.deviation)
+    if match.exact:
+        return solver
+    general = _SOLVERS.get(Family.GENERAL)
+    fallback = None if general is None else (lambda: general(robot))
+    return RefinedSolver(robot, model, solver, match.deviation, fallback)
 
 
 def _first_solver(robot: Robot) -> tuple[Solver | None, list[str]]:

@@ -20,12 +20,18 @@ would be wrong by about the deviation times the reach, unflagged. Instead:
    one misses); a branch that only met others is dropped (NaN, not valid); one that never
    converged keeps the ideal model's joints, flagged ``unconverged`` (never ``exact``).
 
+5. a pose left with an unconverged or lost branch is solved again by the general 6R solver
+   (:mod:`screwik.solvers.general`) on the true model, which finds every solution: what it
+   finds that the slots miss fills them, and the unconverged branches it does not confirm are
+   dropped.
+
 ``singular`` is the ideal model's flag. Angles are wrapped to (−π, π].
 """
 
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from typing import TYPE_CHECKING
 
 import numpy as np
@@ -51,7 +57,14 @@ from .reversed import inverse_poses
 if TYPE_CHECKING:
     from ..robot import Robot
 
-__all__ = ["COMPENSATION_STEPS", "MAX_NEWTON_STEPS", "REACH_GAP_FACTOR", "RefinedSolver"]
+__all__ = [
+    "COMPENSATION_STEPS",
+    "FALLBACK_MOVE",
+    "GENERAL_SLOTS",
+    "MAX_NEWTON_STEPS",
+    "REACH_GAP_FACTOR",
+    "RefinedSolver",
+]
 
 #: Newton steps at most per branch (quadratic convergence needs 3–4 from the ideal model's
 #: solution; a branch a few milliradians from a wrist singularity takes ~13: damped steps
@@ -61,6 +74,16 @@ MAX_NEWTON_STEPS = 24
 #: A least-squares branch of the ideal model is searched on the true model only when it misses
 #: the pose by at most this many deviations (the models' FK differ by a few deviations × reach).
 REACH_GAP_FACTOR = 20.0
+
+#: A refined branch that moved farther than this (radians, any joint) from the ideal model's
+#: sends its pose to the general solver (when there is one): there the two models' solution
+#: structures part (6% of the poses of an arm calibrated by a milliradian everywhere, 0.1% at
+#: 1e-4, none at 1e-6).
+FALLBACK_MOVE = 0.1
+
+#: Slots of a refined arm's result when the general solver backs it: the family's branches
+#: first (their closed-form layout), the true model's further solutions after them.
+GENERAL_SLOTS = 16
 
 #: Fixed-point steps of the compensation pass (each one solves the ideal model again): linear
 #: convergence at a rate of about the deviation, then Newton finishes.
@@ -286,24 +309,35 @@ class RefinedSolver:
     """
 
     def __init__(
-        self, robot: Robot, ideal_robot: Robot, ideal_solver: Solver, deviation: float
+        self,
+        robot: Robot,
+        ideal_robot: Robot,
+        ideal_solver: Solver,
+        deviation: float,
+        fallback: Callable[[], Solver] | None = None,
     ) -> None:
         self.robot = robot
         self.ideal_robot = ideal_robot
         self.inner = ideal_solver
-        self.n_solutions = ideal_solver.n_solutions
+        # With a general solver to fall back on, the true model's solutions beyond the family's
+        # branches (near a singularity a calibrated arm can have 10) get slots of their own.
+        self._family_slots = ideal_solver.n_solutions
+        self.n_solutions = self._family_slots if fallback is None else GENERAL_SLOTS
         self._chain = pack_chain(robot)
         self._reach_gap = REACH_GAP_FACTOR * deviation
+        self._make_fallback = fallback
+        self._fallback: Solver | None = None
 
     def solve(self, T: ArrayLike, seed: ArrayLike | None = None) -> IKSolutions:
         """All solutions of T (..., 4, 4) on the true model (see the module docstring)."""
         T_arr = as_pose_array(T)
         sols = self.inner.solve(T_arr, seed)  # checks T and the seed
-        K = self.n_solutions
+        K = self._family_slots
         batch = sols.q.shape[:-2]
         T_flat = T_arr.reshape(-1, 4, 4)
         # The inner solver's result is this call's own: refine it in place.
         q = np.ascontiguousarray(sols.q).reshape(-1, K, 6)
+        q_ideal = q.copy() if self._make_fallback is not None else q
         flags = np.ascontiguousarray(sols._flags).reshape(sols._flags.shape[0], -1, K)
         met = np.zeros(q.shape[:2], dtype=np.bool_)
         if q.shape[0] == 1:
@@ -313,11 +347,76 @@ class RefinedSolver:
         else:
             _refine_serial(self._chain, self._reach_gap, T_flat, q, flags, met)
         self._compensate(T_flat, q, flags, met)
+        if self._make_fallback is not None:
+            q, flags = self._fall_back(T_flat, q, flags, met, q_ideal)
+        K = self.n_solutions
         return IKSolutions._from_kernel(
             q.reshape(*batch, K, 6),
             flags.reshape(flags.shape[0], *batch, K),
             sols.input_rotation_error,
         )
+
+    def _fall_back(
+        self,
+        T: NDArray[np.float64],
+        q: NDArray[np.float64],
+        flags: NDArray[np.bool_],
+        met: NDArray[np.bool_],
+        q_ideal: NDArray[np.float64],
+    ) -> tuple[NDArray[np.float64], NDArray[np.bool_]]:
+        """Widen the family's slots to ``GENERAL_SLOTS`` and settle the doubtful poses with the
+        general 6R solver on the true model, which finds every solution.
+
+        Doubtful: a branch left unconverged, lost (it met another), or moved farther than
+        ``FALLBACK_MOVE`` from the ideal model's (near a singularity, where the true model's
+        solutions need not follow the ideal model's branches), or no exact solution at all
+        (the true model may reach what the ideal one misses). The general solver's exact
+        solutions that no slot holds take the free ones (unconverged, then empty, the extra
+        slots last); the unconverged branches it does not confirm are dropped, as not
+        solutions of the true model. Rare: 6% of the poses of an arm off by a milliradian
+        everywhere, none at a microradian."""
+        n, K_family = q.shape[:2]
+        q_out = np.full((n, self.n_solutions, 6), np.nan)
+        q_out[:, :K_family] = q
+        flags_out = np.zeros((flags.shape[0], n, self.n_solutions), dtype=np.bool_)
+        flags_out[:, :, :K_family] = flags
+        with np.errstate(invalid="ignore"):
+            moved = np.abs(np.remainder(q - q_ideal + np.pi, 2.0 * np.pi) - np.pi)
+        far = np.where(np.isfinite(moved), moved, 0.0).max(axis=(-2, -1)) > FALLBACK_MOVE
+        exact = flags[VALID] & ~flags[LEAST_SQUARES] & ~flags[UNCONVERGED]
+        doubtful = flags[UNCONVERGED].any(axis=-1) | met.any(axis=-1) | far | ~exact.any(axis=-1)
+        poses = np.flatnonzero(doubtful)
+        if poses.size == 0:
+            return q_out, flags_out
+        assert self._make_fallback is not None  # the caller checks
+        if self._fallback is None:
+            self._fallback = self._make_fallback()
+        general = self._fallback.solve(T[poses])
+        for row, m in enumerate(poses):
+            found = general.q[row][general.exact[row]]
+            if found.shape[0] == 0:
+                continue  # the general solver has nothing better: keep what the refinement had
+            slot_flags = flags_out[:, m]
+            is_exact = slot_flags[VALID] & ~slot_flags[LEAST_SQUARES] & ~slot_flags[UNCONVERGED]
+            free = [int(k) for k in np.flatnonzero(slot_flags[UNCONVERGED])]
+            free += [int(k) for k in np.flatnonzero(~slot_flags[VALID])]
+            for solution in found:
+                known = q_out[m][is_exact]
+                gap = np.abs(np.remainder(known - solution + np.pi, 2.0 * np.pi) - np.pi)
+                if known.shape[0] and np.any(gap.max(axis=-1) <= 10.0 * _SAME_SOLUTION):
+                    continue
+                if not free:
+                    break  # more solutions than slots: the rest are not returned
+                k = free.pop(0)
+                q_out[m, k] = solution
+                slot_flags[:, k] = False
+                slot_flags[VALID, k] = True
+                is_exact[k] = True
+            for k in free:  # unconverged branches the complete solver does not confirm
+                if slot_flags[UNCONVERGED, k]:
+                    q_out[m, k] = np.nan
+                    slot_flags[:, k] = False
+        return q_out, flags_out
 
     def _compensate(
         self,
