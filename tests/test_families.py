@@ -149,7 +149,8 @@ def test_calibrated_arm_far_from_ideal_falls_back_to_the_general_solver() -> Non
     assert check_refined_round_trip(robot, Family.OFFSET_WRIST, rng, 1000) >= 0.999
     q = rng.uniform(-math.pi, math.pi, (1000, 6))
     sols = robot.ik(robot.fk(q))
-    assert sols.q.shape == (1000, 16, 6)
+    assert sols.q.shape == (1000, 16, 6) and robot.n_solutions == 16
+    assert catalog.load("gsk-rb20").n_solutions == 8
     assert not sols.unconverged.any()
     assert recovered(robot, q, sols).mean() >= 0.999
 

@@ -162,7 +162,7 @@ def test_robot_ik_uses_the_general_solver_for_cobots() -> None:
     assert isinstance(solver_for(robot), GeneralSolver)
     q = np.array([0.3, -0.4, 0.5, 0.6, -0.7, 0.8])
     sols = robot.ik(robot.fk(q))
-    assert sols.q.shape == (16, 6)
+    assert sols.q.shape == (16, 6) and robot.n_solutions == 16
     assert np.any(np.all(_wrapped(sols.q[sols.exact] - q) < 1e-9, axis=-1))
 
 

@@ -628,6 +628,13 @@ class Robot:
 
         return classify(self).family
 
+    @property
+    def n_solutions(self) -> int:
+        """K, the slots of every :meth:`ik` result (``q`` is (..., K, 6)): 8 for an arm exactly
+        in a closed-form family, 16 for a general arm and for a calibrated one (whose
+        refinement the general solver backs). Builds the solver on first use."""
+        return self._ik_solver.n_solutions
+
     @cached_property
     def _ik_solver(self) -> Solver:
         from .solvers import solver_for  # solvers sit above the robot model: import on use
@@ -663,9 +670,11 @@ class Robot:
         -------
         IKSolutions
             ``q`` (..., K, 6) and the flags ``valid``, ``least_squares``, ``singular``,
-            ``unconverged`` (..., K); K = 8 for the closed-form families, each slot one branch
+            ``unconverged`` (..., K); K = :attr:`n_solutions`: 8 for an arm exactly in a
+            closed-form family, each slot one branch
             (for the offset-wrist and UR-type families slot ``4 i + 2 j + k`` is root i of θ1,
-            root j of θ3, wrist solution k); angles wrapped to (−π, π]. With ``within_limits``, an
+            root j of θ3, wrist solution k), 16 for general and calibrated arms (the family's
+            branches first); angles wrapped to (−π, π]. With ``within_limits``, an
             :class:`~screwik.solutions.IKSolutionsWithinLimits` (..., K·M, 6), angles not wrapped.
 
         Raises

@@ -18,12 +18,18 @@ would be wrong by about the deviation times the reach, unflagged. Instead:
    ``least_squares`` (one the true model does reach becomes exact), and from it the free slots
    are searched for a second solution close by (the true model may reach twice what the ideal
    one misses); a branch that only met others is dropped (NaN, not valid); one that never
-   converged keeps the ideal model's joints, flagged ``unconverged`` (never ``exact``).
-
-5. a pose left with an unconverged or lost branch is solved again by the general 6R solver
-   (:mod:`screwik.solvers.general`) on the true model, which finds every solution: what it
-   finds that the slots miss fills them, and the unconverged branches it does not confirm are
-   dropped.
+   converged keeps the ideal model's joints, flagged ``unconverged`` (never ``exact``);
+5. an unconverged branch is first retried by compensation: the ideal model solved again for
+   the target corrected by the two models' difference at the current joints, then Newton;
+6. a pose still in doubt — a branch unconverged or lost, one that moved farther than
+   :data:`FALLBACK_MOVE` from the ideal model's, or no exact solution — is solved again by the
+   general 6R solver (:mod:`screwik.solvers.general`) on the true model, which finds every
+   solution: what it finds that the slots miss fills free ones, and the unconverged branches
+   it does not confirm are dropped. With the general solver behind it the result has
+   :data:`GENERAL_SLOTS` (16) slots, the family's branches first: near a singularity a
+   calibrated arm can have more solutions than its ideal model. The general solver is built
+   on the first pose in doubt (about half a second, once per robot: it measures which
+   arrangement suits the arm).
 
 ``singular`` is the ideal model's flag. Angles are wrapped to (−π, π].
 """
@@ -267,6 +273,36 @@ def _polish(C, T, q, flags, met, poses, slots, candidates):
             _drop(q[m], flags[:, m], k)
 
 
+@njit(cache=True, nogil=True, error_model="numpy")
+def _widen(q, q_ideal, flags, met, far_move, q_out, flags_out, doubtful):
+    """Copy the family's K slots into the first K of the wide result (the rest NaN, flags
+    False) and mark each pose in doubt: a branch unconverged, lost (met another) or moved
+    farther than ``far_move`` from the ideal model's, or no exact solution. One pass, so that
+    a calibrated arm's one-pose call pays a microsecond for it, not numpy's overheads."""
+    n, K = q.shape[0], q.shape[1]
+    F = flags.shape[0]
+    for m in range(n):
+        bad = False
+        any_exact = False
+        for k in range(K):
+            for j in range(6):
+                q_out[m, k, j] = q[m, k, j]
+                if abs(_wrap(q[m, k, j] - q_ideal[m, k, j])) > far_move:  # NaN: False
+                    bad = True
+            for f in range(F):
+                flags_out[f, m, k] = flags[f, m, k]
+            if flags[UNCONVERGED, m, k] or met[m, k]:
+                bad = True
+            elif flags[VALID, m, k] and not flags[LEAST_SQUARES, m, k]:
+                any_exact = True
+        for k in range(K, q_out.shape[1]):
+            for j in range(6):
+                q_out[m, k, j] = np.nan
+            for f in range(F):
+                flags_out[f, m, k] = False
+        doubtful[m] = bad or not any_exact
+
+
 @njit(cache=True, nogil=True, parallel=True, error_model="numpy")
 def _refine_many(C, reach_gap, T, q, flags, met):
     """Poses T (n, 4, 4), branches q (n, K, 6), flags (4, n, K) and met (n, K), in parallel."""
@@ -375,16 +411,11 @@ class RefinedSolver:
         slots last); the unconverged branches it does not confirm are dropped, as not
         solutions of the true model. Rare: 6% of the poses of an arm off by a milliradian
         everywhere, none at a microradian."""
-        n, K_family = q.shape[:2]
-        q_out = np.full((n, self.n_solutions, 6), np.nan)
-        q_out[:, :K_family] = q
-        flags_out = np.zeros((flags.shape[0], n, self.n_solutions), dtype=np.bool_)
-        flags_out[:, :, :K_family] = flags
-        with np.errstate(invalid="ignore"):
-            moved = np.abs(np.remainder(q - q_ideal + np.pi, 2.0 * np.pi) - np.pi)
-        far = np.where(np.isfinite(moved), moved, 0.0).max(axis=(-2, -1)) > FALLBACK_MOVE
-        exact = flags[VALID] & ~flags[LEAST_SQUARES] & ~flags[UNCONVERGED]
-        doubtful = flags[UNCONVERGED].any(axis=-1) | met.any(axis=-1) | far | ~exact.any(axis=-1)
+        n = q.shape[0]
+        q_out = np.empty((n, self.n_solutions, 6))
+        flags_out = np.empty((flags.shape[0], n, self.n_solutions), dtype=np.bool_)
+        doubtful = np.empty(n, dtype=np.bool_)
+        _widen(q, q_ideal, flags, met, FALLBACK_MOVE, q_out, flags_out, doubtful)
         poses = np.flatnonzero(doubtful)
         if poses.size == 0:
             return q_out, flags_out
