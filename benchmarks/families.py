@@ -25,10 +25,7 @@ kernel alone, and batch throughput against ``IK_batched`` on all cores. The tabl
 from __future__ import annotations
 
 import argparse
-import gc
-import os
 import sys
-from collections.abc import Callable, Sequence
 from pathlib import Path
 from typing import Any
 
@@ -43,14 +40,12 @@ from run import (  # noqa: E402  (run.py is a script next to this one)
     Eaik,
     _lat,
     _ratio,
-    best_throughput,
     eaik_accuracy,
-    interleaved_latency,
-    kernel_latency,
     machine_info,
     poses_in_chunks,
     sample_joints,
     screwik_accuracy,
+    time_ik,
 )
 
 
@@ -144,31 +139,7 @@ def bench_arm(robot: Any, args: argparse.Namespace, rng: np.random.Generator) ->
         except Exception as exc:  # an arm EAIK has no decomposition for
             res["eaik_refusal"] = f"{type(exc).__name__}: {exc}"
             eaik = None
-    print(f"[{name}] single-pose latency: {latency_poses} poses x {repeats} repeats", flush=True)
-    T_lat = poses_in_chunks(robot, sample_joints(robot, latency_poses, rng))
-    calls: dict[str, tuple[Callable[[Any], Any], Sequence[Any]]] = {
-        "screwik": (robot.ik, [np.ascontiguousarray(T) for T in T_lat])
-    }
-    if eaik is not None:
-        calls["eaik"] = (eaik.solver.IK, list(eaik.convert(T_lat)))
-    res["latency"] = interleaved_latency(calls, repeats)
-    res["kernel"] = kernel_latency(robot, T_lat, repeats)
-    res["throughput"] = {}
-    threads = os.cpu_count() or 1
-    for n in sizes:
-        print(f"[{name}] batch throughput, N = {n:,} ...", flush=True)
-        T_batch = poses_in_chunks(robot, sample_joints(robot, n, rng))
-        robot.ik(T_batch[:600])  # compile the batch kernels outside the timing
-        rates = {"screwik": best_throughput(lambda T=T_batch: robot.ik(T), n)}
-        if eaik is not None:
-            T_eaik = eaik.convert(T_batch)
-            del T_batch
-            rates["eaik"] = best_throughput(
-                lambda T=T_eaik: eaik.solver.IK_batched(T, num_worker_threads=threads), n
-            )
-            del T_eaik
-        res["throughput"][n] = rates
-        gc.collect()
+    time_ik(name, robot, eaik, rng, latency_poses, repeats, sizes, res)
     return res
 
 

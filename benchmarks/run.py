@@ -341,6 +341,45 @@ def first_call_times(robot_name: str) -> dict[str, dict[str, float]]:
     return out
 
 
+def time_ik(
+    name: str,
+    robot: Any,
+    eaik: Eaik | None,
+    rng: np.random.Generator,
+    latency_poses: int,
+    repeats: int,
+    sizes: Sequence[int],
+    res: dict[str, Any],
+) -> None:
+    """Single-pose latency (interleaved with EAIK's), the kernel alone, and batch throughput
+    for each size (best of 3, EAIK's ``IK_batched`` on all cores) into ``res``."""
+    print(f"[{name}] single-pose latency: {latency_poses} poses x {repeats} repeats", flush=True)
+    T_lat = poses_in_chunks(robot, sample_joints(robot, latency_poses, rng))
+    calls: dict[str, tuple[Callable[[Any], Any], Sequence[Any]]] = {
+        "screwik": (robot.ik, [np.ascontiguousarray(T) for T in T_lat])
+    }
+    if eaik is not None:
+        calls["eaik"] = (eaik.solver.IK, list(eaik.convert(T_lat)))
+    res["latency"] = interleaved_latency(calls, repeats)
+    res["kernel"] = kernel_latency(robot, T_lat, repeats)
+    res["throughput"] = {}
+    threads = os.cpu_count() or 1
+    for n in sizes:
+        print(f"[{name}] batch throughput, N = {n:,} ...", flush=True)
+        T_batch = poses_in_chunks(robot, sample_joints(robot, n, rng))
+        robot.ik(T_batch[:600])  # compile the serial and parallel kernels outside the timing
+        rates = {"screwik": best_throughput(lambda T=T_batch: robot.ik(T), n)}
+        if eaik is not None:
+            T_eaik = eaik.convert(T_batch)
+            del T_batch
+            rates["eaik"] = best_throughput(
+                lambda T=T_eaik: eaik.solver.IK_batched(T, num_worker_threads=threads), n
+            )
+            del T_eaik
+        res["throughput"][n] = rates
+        gc.collect()
+
+
 # ------------------------------------------------------------------------------ calibrated arm
 
 
@@ -596,32 +635,7 @@ def bench_family(
             eaik = None
             del res["accuracy"]["eaik"]
 
-    print(f"[{name}] single-pose latency: {latency_poses} poses x {repeats} repeats", flush=True)
-    T_lat = poses_in_chunks(robot, sample_joints(robot, latency_poses, rng))
-    calls: dict[str, tuple[Callable[[Any], Any], Sequence[Any]]] = {
-        "screwik": (robot.ik, [np.ascontiguousarray(T) for T in T_lat])
-    }
-    if eaik is not None:
-        calls["eaik"] = (eaik.solver.IK, list(eaik.convert(T_lat)))
-    res["latency"] = interleaved_latency(calls, repeats)
-    res["kernel"] = kernel_latency(robot, T_lat, repeats)
-
-    res["throughput"] = {}
-    threads = os.cpu_count() or 1
-    for n in sizes:
-        print(f"[{name}] batch throughput, N = {n:,} ...", flush=True)
-        T_batch = poses_in_chunks(robot, sample_joints(robot, n, rng))
-        robot.ik(T_batch[:2])  # compile the batch kernel outside the timing
-        rates = {"screwik": best_throughput(lambda T=T_batch: robot.ik(T), n)}
-        if eaik is not None:
-            T_eaik = eaik.convert(T_batch)
-            del T_batch
-            rates["eaik"] = best_throughput(
-                lambda T=T_eaik: eaik.solver.IK_batched(T, num_worker_threads=threads), n
-            )
-            del T_eaik
-        res["throughput"][n] = rates
-        gc.collect()
+    time_ik(name, robot, eaik, rng, latency_poses, repeats, sizes, res)
 
     print(f"[{name}] calibrated variant ...", flush=True)
     cal = calibrated_variant(robot, rng)

@@ -12,6 +12,7 @@ against finite differences in test_robot.py).
 from __future__ import annotations
 
 import math
+from typing import Any
 
 import numpy as np
 
@@ -248,3 +249,41 @@ def lines_meeting_point(points: np.ndarray, axes: np.ndarray) -> np.ndarray:
         [(np.eye(3) - np.outer(a, a)) @ p for p, a in zip(points, axes, strict=True)]
     )
     return np.linalg.lstsq(A, b, rcond=None)[0]
+
+
+def check_batch_equals_single_calls(
+    solver: Any, robot: Robot, shape: tuple[int, ...], seeded: bool, rng: np.random.Generator
+) -> None:
+    """A batch of ``shape`` poses, half of them wrist-singular (θ5 = 0, where per-pose seeds
+    decide the free joint), equals one call per pose: joints to 1e-13, flags exactly."""
+    n = int(np.prod(shape, dtype=int))
+    q = uniform_joints(rng, n)
+    q[::2, 4] = 0.0
+    T = robot.fk(q).reshape(*shape, 4, 4)
+    seeds = uniform_joints(rng, n).reshape(*shape, 6) if seeded else None
+    sol = solver.solve(T, seeds)
+    assert sol.q.shape == (*shape, 8, 6) and sol.valid.shape == (*shape, 8)
+    for idx in np.ndindex(*shape):
+        one = solver.solve(T[idx], None if seeds is None else seeds[idx])
+        np.testing.assert_allclose(one.q, sol.q[idx], rtol=0, atol=1e-13)
+        for a, b in ((one.valid, sol.valid), (one.least_squares, sol.least_squares),
+                     (one.singular, sol.singular)):  # fmt: skip
+            np.testing.assert_array_equal(a, b[idx])
+
+
+def check_unit_independence(
+    make_solver: Any, metres: Robot, rng: np.random.Generator, far: int, factor: float
+) -> None:
+    """The same arm in metres and millimetres gives the same angles and flags, pose ``far``
+    pushed out of reach (its position × ``factor``) included."""
+    mm = metres.scaled(1000.0, unit="mm")
+    q = uniform_joints(rng, 200)
+    T = metres.fk(q)
+    T_mm = T.copy()
+    T_mm[:, :3, 3] *= 1000.0
+    T[far, :3, 3] *= factor
+    T_mm[far, :3, 3] *= factor
+    a, b = make_solver(metres).solve(T), make_solver(mm).solve(T_mm)
+    np.testing.assert_array_equal(a.valid, b.valid)
+    np.testing.assert_array_equal(a.least_squares, b.least_squares)
+    np.testing.assert_allclose(wrap(a.q[a.valid] - b.q[b.valid]), 0.0, atol=1e-9)

@@ -20,7 +20,9 @@ import pytest
 from closed_form_checks import (
     MATCH_ATOL,
     check_against_newton,
+    check_batch_equals_single_calls,
     check_round_trip,
+    check_unit_independence,
     fk_errors,
     joint_distance,
     one_pose,
@@ -256,36 +258,14 @@ def test_three_parallel_at_the_wrist_through_robot_ik() -> None:
 def test_batch_equals_single_calls(shape: tuple[int, ...], seeded: bool) -> None:
     """Half the poses wrist-singular (aligned6 at θ5 = 0) so that per-pose seeds decide θ6."""
     robot = make_arm("aligned6")
-    solver = ThreeParallelSolver(robot)
     rng = np.random.default_rng(25)
-    n = int(np.prod(shape, dtype=int))
-    q = uniform_joints(rng, n)
-    q[::2, 4] = 0.0
-    T = robot.fk(q).reshape(*shape, 4, 4)
-    seeds = uniform_joints(rng, n).reshape(*shape, 6) if seeded else None
-    sol = solver.solve(T, seeds)
-    assert sol.q.shape == (*shape, 8, 6) and sol.valid.shape == (*shape, 8)
-    for idx in np.ndindex(*shape):
-        one = solver.solve(T[idx], None if seeds is None else seeds[idx])
-        np.testing.assert_allclose(one.q, sol.q[idx], rtol=0, atol=1e-13)
-        for a, b in ((one.valid, sol.valid), (one.least_squares, sol.least_squares),
-                     (one.singular, sol.singular)):  # fmt: skip
-            np.testing.assert_array_equal(a, b[idx])
+    check_batch_equals_single_calls(ThreeParallelSolver(robot), robot, shape, seeded, rng)
 
 
 def test_unit_independence() -> None:
-    metres = make_arm("general")
-    mm = metres.scaled(1000.0, unit="mm")
-    q = uniform_joints(np.random.default_rng(26), 200)
-    T = metres.fk(q)
-    T_mm = T.copy()
-    T_mm[:, :3, 3] *= 1000.0
-    T[5, :3, 3] *= 6.0  # one out of reach
-    T_mm[5, :3, 3] *= 6.0
-    a, b = ThreeParallelSolver(metres).solve(T), ThreeParallelSolver(mm).solve(T_mm)
-    np.testing.assert_array_equal(a.valid, b.valid)
-    np.testing.assert_array_equal(a.least_squares, b.least_squares)
-    np.testing.assert_allclose(wrap(a.q[a.valid] - b.q[b.valid]), 0.0, atol=1e-9)
+    """The same arm in metres and millimetres: the same angles and flags."""
+    rng = np.random.default_rng(26)
+    check_unit_independence(ThreeParallelSolver, make_arm("general"), rng, far=5, factor=6.0)
 
 
 def test_refusals() -> None:
