@@ -484,6 +484,31 @@ def test_robot_urdf_file(capsys: pytest.CaptureFixture[str]) -> None:
     assert "x = 1.768000" in out  # tool0 at zero: 0.26 + 0.68 + 0.67 + 0.158 m along x
 
 
+def test_calibrated_urdf_says_how_it_is_solved(
+    capsys: pytest.CaptureFixture[str], tmp_path: Path
+) -> None:
+    """UR's URDF with the upper arm's joint tilted by 2e-5 rad and the forearm moved by 60 µm
+    (what a calibration file changes): ``ik`` says the arm is refined from its ideal model,
+    lists the 16 slots in JSON, prints only the filled ones of 9-16, and finds the joints."""
+    text = (Path(__file__).parent / "data" / "ur5.urdf").read_text(encoding="utf-8")
+    upper = '<origin xyz="-0.425 0 0" rpy="0 0 0"/>'
+    fore = '<origin xyz="-0.39225 0 0.10915" rpy="0 0 0"/>'
+    assert upper in text and fore in text
+    text = text.replace(upper, '<origin xyz="-0.425 0 0" rpy="0 0.00002 0"/>')
+    text = text.replace(fore, '<origin xyz="-0.39231 0.00004 0.10915" rpy="0 0 0"/>')
+    urdf = tmp_path / "ur5_calibrated.urdf"
+    urdf.write_text(text, encoding="utf-8")
+    joints = ["10", "-60", "80", "-20", "90", "30"]
+    argv = ["ik", "--robot", str(urdf), "--from-joints-deg", *joints]
+    code, out, _ = run(capsys, *argv, "--json")
+    data = json.loads(out)
+    assert code == 0 and len(data["solutions"]) == 16
+    assert data["solved_by"].startswith("calibrated") and data["given_matches_branch"] is not None
+    code, out, _ = run(capsys, *argv)
+    assert code == 0 and "refined (deviation 2.0e-05)" in out.splitlines()[0]
+    assert "empty, not shown" in out and "the given joints are solution" in out
+
+
 @pytest.mark.parametrize(
     ("spec", "why"), [("ur6", "not a catalog name"), ("missing/arm.json", "no such file")]
 )

@@ -89,7 +89,10 @@ def build_parser() -> argparse.ArgumentParser:
     ik = sub.add_parser(
         "ik",
         help="all eight joint solutions of a pose",
-        description="All eight IK solutions of a pose; exit status 1 if none is exact.",
+        description=(
+            "All IK solutions of a pose (8 slots for a closed-form family, 16 for general and "
+            "calibrated arms); exit status 1 if none is exact."
+        ),
     )
     robot_arg(ik)
     target = ik.add_mutually_exclusive_group(required=True)

@@ -178,28 +178,40 @@ def summarize(rows: Sequence[SolutionRow], robot: Any, unit: LengthUnit) -> Summ
     )
 
 
+#: Slots of a closed-form family: each is a branch, printed even when it holds nothing. The
+#: slots beyond (a general or calibrated arm has 16) are printed only when they hold a solution.
+_BRANCH_SLOTS = 8
+
+
 def _solution_table(rows: Sequence[SolutionRow], unit: LengthUnit, match: int | None) -> list[str]:
+    width = len(str(len(rows)))
     header = (
-        "  #  "
+        f"  {'#':>{width}}  "
         + " ".join(f"{'θ' + str(j + 1) + ' (deg)':>11}" for j in range(6))
         + f"  {'pos err (' + unit.name + ')':>14} {'rot err (rad)':>13}  flags"
     )
     lines = [header]
+    hidden = 0
     for row in rows:
         tag = "  <- given joints" if match is not None and row.branch == match else ""
+        if row.q is None and row.branch >= _BRANCH_SLOTS:
+            hidden += 1
+            continue
         if row.q is None:
             joints = " ".join(f"{'—':>11}" for _ in range(6))
             errs = f"  {'—':>14} {'—':>13}"
         else:
             joints = _fmt_row(np.rad2deg(row.q), 11, 5)
             errs = f"  {row.position_error:14.2e} {row.rotation_error:13.2e}"
-        lines.append(f"  {row.branch + 1}  {joints}{errs}  {row.flags}{tag}")
+        lines.append(f"  {row.branch + 1:>{width}}  {joints}{errs}  {row.flags}{tag}")
+    if hidden:
+        lines.append(f"  ({hidden} of slots {_BRANCH_SLOTS + 1}-{len(rows)} empty, not shown)")
     return lines
 
 
 def _summary_lines(summary: Summary, unit: LengthUnit) -> list[str]:
     counts = (
-        f"summary: {summary.valid} of {summary.branches} branches valid, {summary.exact} exact, "
+        f"summary: {summary.valid} of {summary.branches} slots valid, {summary.exact} exact, "
         f"{summary.least_squares} least-squares, {summary.singular} singular"
     )
     if summary.exact == 0:

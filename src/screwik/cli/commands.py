@@ -133,8 +133,22 @@ def _millimetre_hint(args: argparse.Namespace, robot: Any, exact: int) -> str | 
     )
 
 
+def _how_solved(robot: Any) -> str:
+    """How ``robot.ik`` solves the arm, in words: closed form (maybe read from the tool),
+    refined from the ideal model (a calibrated arm, with its deviation), or the general solver."""
+    from ..families import Family, classify
+
+    c = classify(robot)
+    if c.family is Family.GENERAL:
+        return "general solver"
+    where = ", read from the tool" if c.reversed else ""
+    if c.exact:
+        return f"closed form{where}"
+    return f"calibrated: ideal model in closed form{where}, refined (deviation {c.deviation:.1e})"
+
+
 def cmd_ik(args: argparse.Namespace, out: TextIO) -> int:
-    """``screwik ik``: print all eight solutions of a pose; exit 1 if none is exact."""
+    """``screwik ik``: print all solutions of a pose; exit 1 if none is exact."""
     robot = _load_robot(args.robot)
     unit = _length_unit(args.mm, robot.length_unit)
     T, q_given = _target_from_args(args, robot, unit)
@@ -148,6 +162,7 @@ def cmd_ik(args: argparse.Namespace, out: TextIO) -> int:
     T_unit = _pose_in_unit(T, unit)
     family = getattr(robot, "family", None)
     family_name = None if family is None else str(getattr(family, "name", family))
+    how = _how_solved(robot)
     hint = _millimetre_hint(args, robot, summary.exact)
     if args.json:
         position, angles_deg = _xyz_deg(T_unit)
@@ -155,6 +170,7 @@ def cmd_ik(args: argparse.Namespace, out: TextIO) -> int:
             {
                 "robot": robot.name,
                 "family": family_name,
+                "solved_by": how,
                 "units": {"length": unit.name, "angle": "deg"},
                 "target": {
                     "position": _json_list(position),
@@ -171,7 +187,10 @@ def cmd_ik(args: argparse.Namespace, out: TextIO) -> int:
             out,
         )
         return 0 if summary.exact else 1
-    print(f"robot: {robot.name}" + (f"  (family: {family_name})" if family_name else ""), file=out)
+    print(
+        f"robot: {robot.name}" + (f"  (family: {family_name}; {how})" if family_name else ""),
+        file=out,
+    )
     print(f"target pose (translation in {unit.name}):", file=out)
     for line in _format_pose(T_unit, unit):
         print(line, file=out)
