@@ -20,7 +20,7 @@ from pathlib import Path
 
 import numpy as np
 
-from screwik import Robot, catalog
+from screwik import Robot, catalog, classify
 
 MB = 1e6
 
@@ -58,10 +58,17 @@ def measure(robot: Robot, n: int) -> dict[str, float]:
 
 
 def calibrated_gsk() -> Robot:
+    """Axis 3 tilted by ~1e-6 rad and axis 5 moved by 1e-6 of reach off the wrist centre: in no
+    family exactly (tilting axis 3 alone leaves a spherical wrist, solved exactly), so solved
+    on the refined path, 16 slots."""
     robot = catalog.load("gsk-rb20")
     axes = robot.axes.copy()
     axes[2] += np.array([1e-6, 0.0, -1e-6])
-    return Robot.from_poe(axes / np.linalg.norm(axes, axis=1)[:, None], robot.points, robot.home)
+    points = robot.points.copy()
+    points[4] += 1e-6 * robot.length_scale * np.cross(axes[4], axes[3])
+    robot = Robot.from_poe(axes / np.linalg.norm(axes, axis=1)[:, None], points, robot.home)
+    assert not classify(robot).exact
+    return robot
 
 
 def main(argv: list[str] | None = None) -> int:

@@ -189,10 +189,11 @@ def main(argv: list[str] | None = None) -> int:
             "a solution flagged exact, or, for the rare pose that determines its joints only "
             f"loosely, within {CONDITIONED_FACTOR:g} ε ‖J_x⁻¹‖ of one (ε ‖J_x⁻¹‖: how far the "
             "round-off of a pose moves its joints, to first order; J_x the Jacobian of tool "
-            "position / length scale and orientation). The poses outside 1e-8 rad are at most "
-            f"{loosest:.1f} ε ‖J_x⁻¹‖ away. FK errors: max(position / length scale, rotation in "
-            f"rad) of the exact solutions. Wrong exact: exact solutions off by more than "
-            f"{FK_CHECK_RTOL:g}. Slot counts are over all 8 slots of all poses.",
+            "position / length scale and orientation). The poses outside 1e-8 rad, recalled "
+            f"or not, are at most {loosest:.3g} ε ‖J_x⁻¹‖ away (the general arms' few misses "
+            "included). FK errors: max(position / length scale, rotation in rad) of the exact "
+            f"solutions. Wrong exact: exact solutions off by more than {FK_CHECK_RTOL:g}. Slot "
+            "counts are over all slots of all poses (8 a pose, 16 for the general arms).",
             "",
             *recall_table(rows),
         ]

@@ -199,3 +199,29 @@ def test_least_sensitive_direction_is_the_last_right_singular_vector() -> None:
         _, S, vt = np.linalg.svd(J)
         assert abs(abs(out @ vt[-1]) - 1.0) <= 1e-10
         assert sigma == pytest.approx(S[-1], rel=1e-6, abs=1e-7 * S[0])
+
+
+def test_large_calibrated_batch_is_solved_in_parts(monkeypatch: pytest.MonkeyPatch) -> None:
+    """A calibrated arm's batch larger than CHUNK_POSES is solved part by part into one result
+    (the memory of the result, not twice it): the same solutions and flags as in one piece,
+    a per-pose seed still applied to its own pose, and a bad pose named by its index in the
+    whole batch."""
+    import screwik.solvers.refined as refined
+
+    rng = np.random.default_rng(21)
+    robot = calibrated(catalog.load("ur5"), 1e-4, 1e-5, rng)
+    q = rng.uniform(-math.pi, math.pi, (3, 10, 6))
+    q[:, ::3, 4] = 0.0  # wrist-singular: the seed decides the free joint
+    T = robot.fk(q)
+    seeds = rng.uniform(-math.pi, math.pi, (3, 10, 6))
+    whole = robot.ik(T, seeds)
+    monkeypatch.setattr(refined, "CHUNK_POSES", 7)
+    parts = robot.ik(T, seeds)
+    assert parts.q.shape == whole.q.shape == (3, 10, 16, 6)
+    np.testing.assert_array_equal(parts._flags, whole._flags)
+    np.testing.assert_allclose(parts.q, whole.q, rtol=0, atol=0, equal_nan=True)
+    np.testing.assert_array_equal(parts.input_rotation_error, whole.input_rotation_error)
+    bad = T.copy()
+    bad[2, 4, 0, 0] = 7.0  # not a rotation
+    with pytest.raises(ValueError, match=r"^T at index \(2, 4\) "):
+        robot.ik(bad)

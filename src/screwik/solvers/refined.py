@@ -37,6 +37,7 @@ would be wrong by about the deviation times the reach, unflagged. Instead:
 from __future__ import annotations
 
 import math
+import re
 from collections.abc import Callable
 from typing import TYPE_CHECKING
 
@@ -55,15 +56,16 @@ from .._chain import (
 )
 from .._parallel import launch
 from .._target import OK, read_target
-from ..solutions import LEAST_SQUARES, SINGULAR, UNCONVERGED, VALID, IKSolutions
+from ..solutions import LEAST_SQUARES, N_FLAGS, SINGULAR, UNCONVERGED, VALID, IKSolutions
 from ..tolerances import FK_CHECK_RTOL
-from ._base import PARALLEL_MIN, Solver, as_pose_array
+from ._base import PARALLEL_MIN, Solver, as_pose_array, check_seed
 from .reversed import inverse_poses
 
 if TYPE_CHECKING:
     from ..robot import Robot
 
 __all__ = [
+    "CHUNK_POSES",
     "COMPENSATION_STEPS",
     "FALLBACK_MOVE",
     "GENERAL_SLOTS",
@@ -90,6 +92,11 @@ FALLBACK_MOVE = 0.1
 #: Slots of a refined arm's result when the general solver backs it: the family's branches
 #: first (their closed-form layout), the true model's further solutions after them.
 GENERAL_SLOTS = 16
+
+#: Poses per part of a large batch on the general-backed refined path: each part is solved,
+#: refined and widened into the preallocated 16-slot result in turn, so that a batch needs
+#: about its result's memory (measured: 1.89x of it at 1e6 poses in one piece).
+CHUNK_POSES = 65_536
 
 #: Fixed-point steps of the compensation pass (each one solves the ideal model again): linear
 #: convergence at a rate of about the deviation, then Newton finishes.
@@ -367,6 +374,39 @@ class RefinedSolver:
     def solve(self, T: ArrayLike, seed: ArrayLike | None = None) -> IKSolutions:
         """All solutions of T (..., 4, 4) on the true model (see the module docstring)."""
         T_arr = as_pose_array(T)
+        batch = T_arr.shape[:-2]
+        n = math.prod(batch)
+        if self._make_fallback is None or n <= CHUNK_POSES:
+            return self._solve_part(T_arr, seed)
+        # A large batch chunk by chunk into the preallocated 16-slot result: the family's
+        # 8-slot arrays and their copy then exist for one chunk at a time, not for the batch.
+        if T_arr.shape[-2:] != (4, 4):
+            raise ValueError(f"T must have shape (..., 4, 4), got {T_arr.shape}")
+        T_flat = T_arr.reshape(-1, 4, 4)
+        seeds = None
+        if seed is not None:
+            seeds = np.broadcast_to(check_seed(seed, batch), (*batch, 6)).reshape(-1, 6)
+        q = np.empty((n, self.n_solutions, 6))
+        flags = np.empty((N_FLAGS, n, self.n_solutions), dtype=np.bool_)
+        error = np.empty(n)
+        for start in range(0, n, CHUNK_POSES):
+            stop = min(start + CHUNK_POSES, n)
+            try:
+                part = self._solve_part(
+                    T_flat[start:stop], None if seeds is None else seeds[start:stop]
+                )
+            except ValueError as exc:  # name the pose by its index in the whole batch
+                raise _in_batch(exc, start, batch) from None
+            q[start:stop] = part.q
+            flags[:, start:stop] = part._flags
+            error[start:stop] = part.input_rotation_error
+        K = self.n_solutions
+        return IKSolutions._from_kernel(
+            q.reshape(*batch, K, 6), flags.reshape(N_FLAGS, *batch, K), error.reshape(batch)
+        )
+
+    def _solve_part(self, T_arr: NDArray[np.float64], seed: ArrayLike | None) -> IKSolutions:
+        """:meth:`solve` on one part of a batch (or all of it), T_arr C-contiguous float64."""
         sols = self.inner.solve(T_arr, seed)  # checks T and the seed
         K = self._family_slots
         batch = sols.q.shape[:-2]
@@ -476,3 +516,17 @@ class RefinedSolver:
             ok = np.all(np.isfinite(trial), axis=-1)
             candidates[ok] = trial[ok]
         _polish(self._chain, T, q, flags, met, poses, slots, candidates)
+
+
+_INDEX_MESSAGE = re.compile(r"^T at index \((\d+),\) (.*)$", re.DOTALL)
+
+
+def _in_batch(exc: ValueError, start: int, batch: tuple[int, ...]) -> ValueError:
+    """The solvers' "T at index (i,) ..." for pose i of a part starting at ``start``, as the
+    index of that pose in the whole batch."""
+    match = _INDEX_MESSAGE.match(str(exc))
+    if match is None:
+        return exc
+    flat = start + int(match.group(1))
+    where = tuple(int(i) for i in np.unravel_index(flat, batch))
+    return ValueError(f"T at index {where} {match.group(2)}")
