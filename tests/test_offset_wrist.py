@@ -25,6 +25,15 @@ import math
 import numpy as np
 import pytest
 
+from closed_form_checks import (
+    hat3,
+    joint_distance,
+    lines_meeting_point,
+    random_rotation,
+    uniform_joints,
+    unit,
+    wrap,
+)
 from reference import BATCH_SHAPES
 from screwik import catalog, lie
 from screwik.families import Family
@@ -41,50 +50,11 @@ PAPER_THETA_DEG = np.array([-4.57, 8.88, 17.94, 0.0, 61.88, 37.39])
 # ---------------------------------------------------------------------------------------------
 
 
-def hat3(k: np.ndarray) -> np.ndarray:
-    return np.array([[0.0, -k[2], k[1]], [k[2], 0.0, -k[0]], [-k[1], k[0], 0.0]])
-
-
-def rot(k: np.ndarray, theta: float) -> np.ndarray:
-    """Rodrigues: I + sin θ K + (1 − cos θ) K² (Murray, Li and Sastry eq. (2.14))."""
-    K = hat3(np.asarray(k, dtype=float))
-    return np.eye(3) + math.sin(theta) * K + (1.0 - math.cos(theta)) * (K @ K)
-
-
 def rot_many(k: np.ndarray, thetas: np.ndarray) -> np.ndarray:
     K = hat3(np.asarray(k, dtype=float))
     s = np.sin(thetas)[:, None, None]
     c = np.cos(thetas)[:, None, None]
     return np.eye(3) + s * K + (1.0 - c) * (K @ K)
-
-
-def unit(v: np.ndarray) -> np.ndarray:
-    return v / np.linalg.norm(v)
-
-
-def random_rotation(rng: np.random.Generator) -> np.ndarray:
-    """Orthonormal Q from a QR factorisation, det fixed to +1."""
-    Q, R = np.linalg.qr(rng.normal(size=(3, 3)))
-    Q = Q @ np.diag(np.sign(np.diag(R)))
-    if np.linalg.det(Q) < 0:
-        Q[:, 0] = -Q[:, 0]
-    return Q
-
-
-def wrap(a: np.ndarray) -> np.ndarray:
-    """Angles wrapped to [−π, π)."""
-    return np.mod(np.asarray(a) + np.pi, 2.0 * np.pi) - np.pi
-
-
-def uniform_joints(rng: np.random.Generator, n: int) -> np.ndarray:
-    """Joints uniform in (−π, π]^6."""
-    return np.pi - rng.uniform(0.0, 2.0 * np.pi, size=(n, 6))
-
-
-def joint_distance(solutions: np.ndarray, q: np.ndarray) -> np.ndarray:
-    """max_j |wrap(solution_j − q_j)| for solutions (..., K, 6) against q (..., 6); NaN -> inf."""
-    d = np.abs(wrap(solutions - q[..., None, :])).max(axis=-1)
-    return np.where(np.isnan(d), np.inf, d)
 
 
 def fk_errors(robot: Robot, sol: IKSolutions, T: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -94,15 +64,6 @@ def fk_errors(robot: Robot, sol: IKSolutions, T: np.ndarray) -> tuple[np.ndarray
     pos = np.where(sol.valid, pos / robot.length_scale, np.inf)
     ang = np.where(sol.valid, ang, np.inf)
     return pos, ang
-
-
-def lines_meeting_point(points: np.ndarray, axes: np.ndarray) -> np.ndarray:
-    """The point nearest (least squares) to the lines points[i] + t axes[i], by lstsq."""
-    A = np.concatenate([np.eye(3) - np.outer(a, a) for a in axes])
-    b = np.concatenate(
-        [(np.eye(3) - np.outer(a, a)) @ p for p, a in zip(points, axes, strict=True)]
-    )
-    return np.linalg.lstsq(A, b, rcond=None)[0]
 
 
 def wrist_centre_in_tool(robot: Robot) -> np.ndarray:

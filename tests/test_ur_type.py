@@ -28,6 +28,7 @@ import math
 import numpy as np
 import pytest
 
+from closed_form_checks import joint_distance, random_rotation, unit
 from reference import (
     BATCH_SHAPES,
     MATCH_ATOL,
@@ -54,25 +55,6 @@ FOLD_ATOL = 1e-7
 # ---------------------------------------------------------------------------------------------
 # Helpers, independent of the solver
 # ---------------------------------------------------------------------------------------------
-
-
-def unit(v: np.ndarray) -> np.ndarray:
-    return v / np.linalg.norm(v)
-
-
-def random_rotation(rng: np.random.Generator) -> np.ndarray:
-    """Orthonormal Q from a QR factorisation, det fixed to +1."""
-    Q, R = np.linalg.qr(rng.normal(size=(3, 3)))
-    Q = Q @ np.diag(np.sign(np.diag(R)))
-    if np.linalg.det(Q) < 0:
-        Q[:, 0] = -Q[:, 0]
-    return Q
-
-
-def joint_distance(solutions: np.ndarray, q: np.ndarray) -> np.ndarray:
-    """max_j |wrap(solution_j − q_j)| of solutions (..., K, 6) against q (..., 6); NaN -> inf."""
-    d = np.abs(wrap(solutions - q[..., None, :])).max(axis=-1)
-    return np.where(np.isnan(d), np.inf, d)
 
 
 def fk_error(robot: Robot, sol: IKSolutions, T: np.ndarray) -> np.ndarray:
