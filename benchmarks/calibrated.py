@@ -5,8 +5,9 @@ Usage::
     python benchmarks/calibrated.py [--n 5000] [--seed 42] [--output benchmarks/calibrated.md]
 
 For three offset-wrist arms of the catalog and a UR5, every axis is tilted by t rad about a
-random perpendicular and every axis point moved by t × reach in a random direction (the
-construction of ``tests/reference.py``'s ``calibrated``), for t = 1e-9, 1e-6, 1e-4, 1e-3. N
+random perpendicular and every axis point moved by t × reach in a random direction
+(``calibrated`` of benchmarks/sweeps.py, as in its calibrated sweep), for t = 1e-9, 1e-6,
+1e-4, 1e-3. N
 joint vectors uniform in (−π, π]^6 give the poses; ``robot.ik`` solves them in one batch (after
 a warm-up batch on the same robot, so that building its general fallback is not timed).
 Reported per arm and t: recall (the generating joints within 1e-6 rad of an exact solution),
@@ -24,40 +25,16 @@ from pathlib import Path
 
 import numpy as np
 
+from arms import pose_errors, wrap
 from run import machine_info
-from screwik import Robot, catalog
+from screwik import catalog
 from screwik.solvers import general as general_module
+from sweeps import calibrated
 
 HERE = Path(__file__).resolve().parent
 ARMS = ("gsk-rb20", "puma560", "abb-irb2400", "ur5")
 DEVIATIONS = (1e-9, 1e-6, 1e-4, 1e-3)
 MATCH_ATOL = 1e-6
-
-
-def calibrated(robot: Robot, t: float, rng: np.random.Generator) -> Robot:
-    """Every axis tilted by ``t`` rad, every point moved by ``t`` × length_scale."""
-    axes, points = robot.axes.copy(), robot.points.copy()
-    for i in (2, 0, 1, 3, 4, 5):
-        normal = np.cross(axes[i], rng.normal(size=3))
-        axis = axes[i] * math.cos(t) + np.cross(normal / np.linalg.norm(normal), axes[i]) * (
-            math.sin(t)
-        )
-        axes[i] = axis / np.linalg.norm(axis)
-    for i in range(6):
-        direction = rng.normal(size=3)
-        points[i] += t * robot.length_scale * direction / np.linalg.norm(direction)
-    return Robot.from_poe(axes, points, robot.home, name=f"{robot.name} calibrated")
-
-
-def fk_error(robot: Robot, T: np.ndarray, q: np.ndarray, exact: np.ndarray) -> float:
-    """Largest FK error of the exact solutions: position / reach or rotation angle."""
-    pose = np.repeat(T[:, None], q.shape[1], axis=1)[exact]
-    T_q = robot.fk(q[exact])
-    pos = np.linalg.norm(T_q[:, :3, 3] - pose[:, :3, 3], axis=-1) / robot.length_scale
-    cos = (np.einsum("nij,nij->n", T_q[:, :3, :3], pose[:, :3, :3]) - 1.0) / 2.0
-    sin = np.linalg.norm(T_q[:, :3, :3] - pose[:, :3, :3], axis=(-2, -1)) / math.sqrt(8.0)
-    angle = np.arctan2(sin, cos)
-    return float(max(pos.max(initial=0.0), angle.max(initial=0.0)))
 
 
 def measure(name: str, t: float, n: int, seed: int) -> dict[str, float]:
@@ -82,13 +59,15 @@ def measure(name: str, t: float, n: int, seed: int) -> dict[str, float]:
             times.append(time.perf_counter() - start)
     finally:
         general_module.GeneralSolver.solve = original  # type: ignore[method-assign]
-    gap = np.abs(np.remainder(sols.q - q[:, None] + math.pi, 2 * math.pi) - math.pi).max(-1)
+    gap = np.abs(wrap(sols.q - q[:, None])).max(-1)
     found = np.where(sols.exact, gap, np.inf).min(-1) <= MATCH_ATOL
+    pos, ang = pose_errors(robot, sols.q, T)
+    worst = np.where(sols.exact, np.maximum(pos, ang), 0.0).max(initial=0.0)
     return {
         "slots": sols.q.shape[-2],
         "recall": float(found.mean()),
         "missed": int((~found).sum()),
-        "worst": fk_error(robot, T, sols.q, sols.exact),
+        "worst": float(worst),
         "unconverged": int(sols.unconverged.sum()),
         "general": counted["poses"] / 3,
         "best": min(times) / n * 1e6,

@@ -88,7 +88,7 @@ def build_parser() -> argparse.ArgumentParser:
 
     ik = sub.add_parser(
         "ik",
-        help="all eight joint solutions of a pose",
+        help="all joint solutions of a pose",
         description=(
             "All IK solutions of a pose (8 slots for a closed-form family, 16 for general and "
             "calibrated arms); exit status 1 if none is exact."

@@ -5,7 +5,7 @@ from __future__ import annotations
 import argparse
 import math
 import sys
-from typing import Any, TextIO
+from typing import TYPE_CHECKING, Any, TextIO
 
 import numpy as np
 
@@ -31,6 +31,9 @@ from ._solutions import (
     solution_rows,
     summarize,
 )
+
+if TYPE_CHECKING:
+    from ..families import Classification
 
 #: An angle given in radians beyond this (two full turns; the widest joint limit of the catalog
 #: is 400°) draws a warning: it is most likely degrees.
@@ -133,12 +136,12 @@ def _millimetre_hint(args: argparse.Namespace, robot: Any, exact: int) -> str | 
     )
 
 
-def _how_solved(robot: Any) -> str:
-    """How ``robot.ik`` solves the arm, in words: closed form (maybe read from the tool),
-    refined from the ideal model (a calibrated arm, with its deviation), or the general solver."""
-    from ..families import Family, classify
+def _how_solved(c: Classification) -> str:
+    """How ``robot.ik`` solves an arm so classified, in words: closed form (maybe read from the
+    tool), refined from the ideal model (a calibrated arm, with its deviation), or the general
+    solver."""
+    from ..families import Family
 
-    c = classify(robot)
     if c.family is Family.GENERAL:
         return "general solver"
     where = ", read from the tool" if c.reversed else ""
@@ -160,9 +163,11 @@ def cmd_ik(args: argparse.Namespace, out: TextIO) -> int:
     summary = summarize(rows, robot, unit)
     match, distance = (None, math.inf) if q_given is None else match_given(rows, q_given)
     T_unit = _pose_in_unit(T, unit)
-    family = getattr(robot, "family", None)
-    family_name = None if family is None else str(getattr(family, "name", family))
-    how = _how_solved(robot)
+    from ..families import classify
+
+    classification = classify(robot)
+    family_name = classification.family.name
+    how = _how_solved(classification)
     hint = _millimetre_hint(args, robot, summary.exact)
     if args.json:
         position, angles_deg = _xyz_deg(T_unit)
@@ -188,7 +193,7 @@ def cmd_ik(args: argparse.Namespace, out: TextIO) -> int:
         )
         return 0 if summary.exact else 1
     print(
-        f"robot: {robot.name}" + (f"  (family: {family_name}; {how})" if family_name else ""),
+        f"robot: {robot.name}  (family: {family_name}; {how})",
         file=out,
     )
     print(f"target pose (translation in {unit.name}):", file=out)

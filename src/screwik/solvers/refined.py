@@ -85,8 +85,7 @@ REACH_GAP_FACTOR = 20.0
 
 #: A refined branch that moved farther than this (radians, any joint) from the ideal model's
 #: sends its pose to the general solver (when there is one): there the two models' solution
-#: structures part (6% of the poses of an arm calibrated by a milliradian everywhere, 0.1% at
-#: 1e-4, none at 1e-6).
+#: structures part, near singularities.
 FALLBACK_MOVE = 0.1
 
 #: Slots of a refined arm's result when the general solver backs it: the family's branches
@@ -449,8 +448,9 @@ class RefinedSolver:
         (the true model may reach what the ideal one misses). The general solver's exact
         solutions that no slot holds take the free ones (unconverged, then empty, the extra
         slots last); the unconverged branches it does not confirm are dropped, as not
-        solutions of the true model. Rare: 6% of the poses of an arm off by a milliradian
-        everywhere, none at a microradian."""
+        solutions of the true model. Rare: of 5,000 uniform poses of an arm off by t
+        everywhere (benchmarks/calibrated.md), 346-535 are in doubt at t = 1e-3, 42-166 at
+        1e-4, 1-16 at 1e-6."""
         n = q.shape[0]
         q_out = np.empty((n, self.n_solutions, 6))
         flags_out = np.empty((flags.shape[0], n, self.n_solutions), dtype=np.bool_)
