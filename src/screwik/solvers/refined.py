@@ -449,8 +449,8 @@ class RefinedSolver:
         solutions that no slot holds take the free ones (unconverged, then empty, the extra
         slots last); the unconverged branches it does not confirm are dropped, as not
         solutions of the true model. Rare: of 5,000 uniform poses of an arm off by t
-        everywhere (benchmarks/calibrated.md), 346-535 are in doubt at t = 1e-3, 42-166 at
-        1e-4, 1-16 at 1e-6."""
+        everywhere (benchmarks/calibrated.md), 354-539 are in doubt at t = 1e-3, 42-154 at
+        1e-4, 1-18 at 1e-6."""
         n = q.shape[0]
         q_out = np.empty((n, self.n_solutions, 6))
         flags_out = np.empty((flags.shape[0], n, self.n_solutions), dtype=np.bool_)
