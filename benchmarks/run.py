@@ -423,8 +423,9 @@ def recovered_fraction(robot: Any, q: np.ndarray, T: np.ndarray) -> float:
 
 
 def kernel_latency(robot: Any, T: np.ndarray, repeats: int) -> Latency | None:
-    """µs per pose of the family's one-pose kernel ``one(P, T, seed, q, flags) -> float``
-    (the convention of screwik.solvers._base) called from a compiled loop: the solve without
+    """µs per pose of the family's one-pose kernel ``one(P, T, q, flags) -> float``
+    (the convention of screwik.solvers._base: the seed in q's first row) called from a
+    compiled loop: the solve without
     numba's dispatch and the Python face. A reversed arm's inner solver is timed on the inverted
     poses (the reversal itself is numpy work outside the kernel)."""
     from numba import njit
@@ -439,17 +440,16 @@ def kernel_latency(robot: Any, T: np.ndarray, repeats: int) -> Latency | None:
         return None
 
     @njit(nogil=True)
-    def loop(one, P, T, seed, q, flags):  # type: ignore[no-untyped-def]
+    def loop(one, P, T, q, flags):  # type: ignore[no-untyped-def]
         total = 0.0
         for m in range(T.shape[0]):
-            total += one(P, T[m], seed, q, flags)
+            q[0, :] = 0.0  # the seed: zero, as robot.ik(T) without one
+            total += one(P, T[m], q, flags)
         return total
 
-    seed = np.zeros(6)
-    seed.setflags(write=False)
     q = np.empty((solver.n_solutions, 6))
     flags = np.empty((4, solver.n_solutions), dtype=np.bool_)
-    args = (one, solver._params, np.ascontiguousarray(T), seed, q, flags)
+    args = (one, solver._params, np.ascontiguousarray(T), q, flags)
     loop(*args)  # compile
     samples = []
     for _ in range(repeats):

@@ -46,6 +46,9 @@ STATUS_MESSAGES = {
 }
 
 _jit = njit(cache=True, nogil=True, error_model="numpy")
+# read_target returns 14 numbers: inlined by LLVM into each kernel rather than called (a call
+# passes them through memory).
+_inline = njit(cache=True, nogil=True, error_model="numpy", forceinline=True)
 
 # Below this Gram error the block is a rotation to round-off and is used as it is.
 _ROUND_OFF = 4e-16
@@ -67,7 +70,7 @@ def _det(X):
     return v3.dot(X[0], v3.cross(X[1], X[2]))
 
 
-@_jit
+@_inline
 def read_target(T, length_scale):
     """Check the pose T (4, 4) and return (status, R, p, deviation).
 

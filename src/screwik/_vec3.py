@@ -21,6 +21,12 @@ Mat3 = tuple[Vec3, Vec3, Vec3]
 _jit = njit(cache=True, nogil=True, error_model="numpy")
 
 
+def as_tuple(a: object) -> Vec3:
+    """A 3-vector (array_like, from Python) as the kernels' tuple of floats."""
+    x, y, z = (float(v) for v in a)  # type: ignore[attr-defined]
+    return (x, y, z)
+
+
 @_jit
 def dot(a: Vec3, b: Vec3) -> float:
     """a · b."""

@@ -162,14 +162,37 @@ def sp3_kernel(p, q, k, delta, tol):
     Exactness is decided on δ itself: ``margin`` = min(δ − d_min, d_max − δ) (a length, negative
     out of range); least squares when margin < −tol, and then the clamped half-angle gives the
     minimiser (θ = φ or φ + π) in both roots.
+
+    Computed as ``sp3_solve(sp3_setup(p, q, k), delta, tol)``: a solver whose p, q, k are
+    constants of the robot calls :func:`sp3_setup` once and :func:`sp3_solve` per pose.
     """
+    return sp3_solve(sp3_setup(p, q, k), delta, tol)
+
+
+@_inline
+def sp3_setup(p, q, k):
+    """The part of sp3 that depends on p, q, k only: (n_p, n_q, d_min, d_max, cos φ, sin φ)
+    (see :func:`sp3_kernel`; cos φ, sin φ are NaN when p′ or q′ vanishes)."""
     pp = v3.reject(p, k)
     qp = v3.reject(q, k)
     n_p = v3.norm(pp)
     n_q = v3.norm(qp)
     height = v3.dot(k, v3.sub(p, q))
-    d_min = v3.length2(n_p - n_q, height)
-    d_max = v3.length2(n_p + n_q, height)
+    rho = n_p * n_q
+    return (
+        n_p,
+        n_q,
+        v3.length2(n_p - n_q, height),
+        v3.length2(n_p + n_q, height),
+        v3.dot(pp, qp) / rho,
+        v3.dot(k, v3.cross(pp, qp)) / rho,
+    )
+
+
+@_inline
+def sp3_solve(setup, delta, tol):
+    """sp3 for δ given :func:`sp3_setup`'s constants; returns as :func:`sp3_kernel` does."""
+    n_p, n_q, d_min, d_max, cos_phi, sin_phi = setup
     margin = min(delta - d_min, d_max - delta)
     if n_p <= tol or n_q <= tol:  # the distance does not depend on θ
         zero = (1.0, 0.0)
@@ -179,12 +202,9 @@ def sp3_kernel(p, q, k, delta, tol):
     norm_half = math.sqrt(sin_half2 + cos_half2)
     sin_half = math.sqrt(sin_half2) / norm_half
     cos_half = math.sqrt(cos_half2) / norm_half
-    cos_phi = v3.dot(pp, qp)
-    sin_phi = v3.dot(k, v3.cross(pp, qp))
-    rho = n_p * n_q
     root_a, root_b = _roots_about(
-        cos_phi / rho,
-        sin_phi / rho,
+        cos_phi,
+        sin_phi,
         (cos_half - sin_half) * (cos_half + sin_half),
         2.0 * sin_half * cos_half,
     )

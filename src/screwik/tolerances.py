@@ -73,6 +73,12 @@ ROOT_CIRCLE_RTOL       1e-3       general solver: a root z of det M in z = e^{i�
                                   a double one (two solutions sharing θ) to ~1e-7, a refitted
                                   cluster's to ~1e-6; a complex pair this close is a near-miss
                                   that the FK check then rejects
+SHORTCUT_ATOL          1e-15      a shortcut of a closed form that holds only for an exactly special
+                                  geometry (the wrist's axes 4 ∥ 6 and 5 ⟂ 4 at zero joints:
+                                  :mod:`screwik.solvers._wrist`) is taken when that geometry
+                                  holds to this (unit vectors; D-H and URDF models sit at ~1e-16),
+                                  so that it costs no accuracy; otherwise the family's general
+                                  route, exact for any geometry of the family, is taken
 JACOBIAN_SINGULAR_RTOL 1e-7       general solver: a solution is ``singular`` when the smallest
                                   LU pivot of its length-normalised space Jacobian, relative to
                                   the largest entry, is below this (Newton converges only
@@ -98,6 +104,7 @@ PATH_JUMP_RATIO: Final[float] = 0.5
 ROOT_TOUCH_RTOL: Final[float] = 1e-8
 CANDIDATE_RTOL: Final[float] = 1e-6
 DUPLICATE_RTOL: Final[float] = 1e-6
+SHORTCUT_ATOL: Final[float] = 1e-15
 JACOBIAN_SINGULAR_RTOL: Final[float] = 1e-7
 ROOT_CIRCLE_RTOL: Final[float] = 1e-3
 
@@ -115,6 +122,7 @@ __all__ = [
     "PATH_JUMP_RATIO",
     "ROOT_CIRCLE_RTOL",
     "ROOT_TOUCH_RTOL",
+    "SHORTCUT_ATOL",
     "SINGULAR_RTOL",
     "SOLVE_RTOL",
 ]

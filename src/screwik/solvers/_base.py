@@ -9,11 +9,12 @@ A solver is built from a :class:`~screwik.Robot` and has
 :class:`KernelSolver` is that face for a family solved by a compiled numba kernel. The kernels of
 every family share one calling convention, so that this class is written once:
 
-``one(P, T, seed, q, flags) -> float``
-    One pose T (4, 4): fills q (K, 6) and flags (4, K), returns the input rotation error
-    (≥ 0), or −status (a code of :mod:`screwik._target`) when T is refused. (Every argument
-    costs the call ~0.1 µs of numba's dispatch, a third of the whole one-pose kernel: hence a
-    return value rather than a one-element output array.)
+``one(P, T, q, flags) -> float``
+    One pose T (4, 4), the seed (6,) in the first row of q (K, 6) on entry (read before q is
+    written): fills q and flags (4, K), returns the input rotation error (≥ 0), or −status (a
+    code of :mod:`screwik._target`) when T is refused. (Every array argument costs the call
+    ~0.03 µs of numba's unboxing, a thirtieth of the whole one-pose kernel: hence the seed in
+    q and a return value rather than a one-element output array.)
 ``many(P, T, seed, q, flags, deviation, status)``
     Poses T (n, 4, 4) with seeds (n, 6) or (1, 6); fills q (n, K, 6), flags (4, n, K),
     deviation (n,) and status (n,), in parallel.
@@ -52,7 +53,8 @@ class Solver(Protocol):
 
 _ndarray, _F64, _BOOL = np.ndarray, np.dtype(np.float64), np.dtype(np.bool_)
 _POSE_SHAPE, _POSE_STRIDES = (4, 4), (32, 8)
-_empty = np.empty
+_empty, _zeros = np.empty, np.zeros
+_new = object.__new__
 
 
 def as_pose_array(T: Any) -> NDArray[np.float64]:
@@ -112,9 +114,8 @@ def check_seed(seed: ArrayLike, batch: tuple[int, ...]) -> NDArray[np.float64]:
 #: tens of µs to wake the thread pool, milliseconds when other processes hold the cores.
 PARALLEL_MIN = 512
 
-_ZERO_SEED = np.zeros(6)
-_ZERO_SEED.setflags(write=False)
-_ZERO_SEEDS = _ZERO_SEED[None, :]
+_ZERO_SEEDS = np.zeros((1, 6))
+_ZERO_SEEDS.setflags(write=False)
 
 
 def _compiled_entry(dispatcher: Any, *args: Any) -> Callable[..., Any]:
@@ -166,19 +167,6 @@ class KernelSolver:
         self._flags_shape = (N_FLAGS, n_solutions)
         self._one_direct: Callable[..., float] | None = None
 
-    def _solve_one(self, T: NDArray[np.float64], seed: ArrayLike | None) -> IKSolutions:
-        """One pose T (4, 4), C-contiguous float64: no batch bookkeeping."""
-        seed_ = _ZERO_SEED if seed is None else check_seed(seed, ())
-        q = _empty(self._q_shape)
-        flags = _empty(self._flags_shape, _BOOL)
-        one = self._one_direct
-        if one is None:
-            one = self._one_direct = _compiled_entry(self._one, self._params, T, seed_, q, flags)
-        error = one(self._params, T, seed_, q, flags)
-        if error < 0.0:
-            raise ValueError(f"T {STATUS_MESSAGES[int(-error)]}")
-        return IKSolutions._from_kernel(q, flags, error)
-
     def solve(self, T: ArrayLike, seed: ArrayLike | None = None) -> IKSolutions:
         """All solutions of the poses T (..., 4, 4); see :meth:`screwik.Robot.ik`."""
         if (
@@ -187,10 +175,29 @@ class KernelSolver:
             and T.shape == _POSE_SHAPE
             and T.strides == _POSE_STRIDES
         ):
-            return self._solve_one(T, seed)
+            # One pose, written out here rather than in a helper: each Python call and
+            # constructor costs ~0.07 µs, a twentieth of the whole call. The seed travels in
+            # q's first row (one array argument fewer: ~0.03 µs).
+            if seed is None:
+                q = _zeros(self._q_shape)
+            else:
+                q = _empty(self._q_shape)
+                q[0] = check_seed(seed, ())
+            flags = _empty(self._flags_shape, _BOOL)
+            one = self._one_direct
+            if one is None:
+                one = self._one_direct = _compiled_entry(self._one, self._params, T, q, flags)
+            error = one(self._params, T, q, flags)
+            if error < 0.0:
+                raise ValueError(f"T {STATUS_MESSAGES[int(-error)]}")
+            solutions = _new(IKSolutions)  # IKSolutions._from_kernel, inlined
+            solutions.q = q
+            solutions._flags = flags
+            solutions._deviation = error
+            return solutions
         T = as_pose_array(T)
         if T.shape == _POSE_SHAPE:
-            return self._solve_one(T, seed)
+            return self.solve(T, seed)  # now the kernel's type: the branch above
         if T.ndim < 2 or T.shape[-2:] != (4, 4):
             raise ValueError(f"T must have shape (..., 4, 4), got {T.shape}")
         batch = T.shape[:-2]

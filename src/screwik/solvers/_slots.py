@@ -15,7 +15,7 @@ from numba import njit
 
 from ..solutions import LEAST_SQUARES, SINGULAR, UNCONVERGED, VALID
 
-__all__ = ["clear_slots", "free_root", "turned", "vec", "write_slot"]
+__all__ = ["clear_slots", "free_root", "seed_row", "turned", "vec", "write_slot"]
 
 _jit = njit(cache=True, nogil=True, error_model="numpy")
 
@@ -24,6 +24,13 @@ _jit = njit(cache=True, nogil=True, error_model="numpy")
 def vec(P, i):
     """The 3-vector packed at P[i : i + 3], as a tuple."""
     return (P[i], P[i + 1], P[i + 2])
+
+
+@_jit
+def seed_row(q):
+    """The seed a one-pose kernel finds in the first row of its output q (K, 6), as a tuple:
+    read before q is written (the calling convention of :mod:`screwik.solvers._base`)."""
+    return (q[0, 0], q[0, 1], q[0, 2], q[0, 3], q[0, 4], q[0, 5])
 
 
 @_jit

@@ -10,31 +10,72 @@ spherical-wrist family's last step. With R_w the rotation the wrist must make,
 Axes 4 and 6 aligned (R_w ω6 on axis 4) is the wrist singularity: θ4 is free and taken from the
 seed (θ4 and θ4 + π fill the two slots), θ5 then by sp1 and θ6 as above, all flagged singular.
 
+**The orthogonal wrist** of nearly every industrial arm — ω6 = σ ω4 (σ = ±1) and ω5 ⟂ ω4 at zero
+joints — takes a shortcut (:func:`orthogonal_sign` decides it once per robot, to
+:data:`~screwik.tolerances.SHORTCUT_ATOL`). In the frame (ω4, ω5, ω4 × ω5),
+rot(ω4, θ4) rot(ω5, θ5) ω4 = (cos θ5, sin θ4 sin θ5, −cos θ4 sin θ5), so with
+a = σ ω4ᵀ R_w ω6, b = ω5ᵀ R_w ω6, c = (ω4 × ω5)ᵀ R_w ω6 and r = √(b² + c²) = |sin θ5|, the first
+solution — the one sp2 returns first — is (cos θ4, sin θ4) = (−c, b) / r,
+(cos θ5, sin θ5) = (a, σ r) (normalised), and the second is (θ4 + π, −θ5, θ6 + π): rot(ω4, π) flips ω5 and, ω6 being ±ω4, cancels rot(ω6, π). θ6 is
+still solved by sp1 for the computed θ4, θ5, so that its error compensates theirs (near the
+singularity θ4 and θ6 are each ill-conditioned, their sum is not). That is half the arithmetic
+of sp2 and two sp1; near the singularity (r ≤ ``sing``) the general route above is taken.
+
 Angles are carried as roots (cos θ, sin θ), the convention of :mod:`screwik.subproblems`.
 """
 
 from __future__ import annotations
 
+import numpy as np
 from numba import njit
+from numpy.typing import NDArray
 
 from .. import _vec3 as v3
 from ..subproblems import sp1_kernel, sp2_kernel
+from ..tolerances import SHORTCUT_ATOL
 from ._slots import free_root, turned
 
-__all__ = ["spherical_wrist"]
+__all__ = ["orthogonal_sign", "spherical_wrist"]
+
+
+def orthogonal_sign(
+    w4: NDArray[np.float64], w5: NDArray[np.float64], w6: NDArray[np.float64]
+) -> float:
+    """σ = ±1 when ω6 = σ ω4 and ω5 ⟂ ω4 to :data:`~screwik.tolerances.SHORTCUT_ATOL` (unit
+    vectors at zero joints): the wrist takes the orthogonal shortcut. 0.0 otherwise."""
+    sign = 1.0 if float(w4 @ w6) > 0.0 else -1.0
+    if abs(float(w4 @ w5)) <= SHORTCUT_ATOL and np.max(np.abs(w6 - sign * w4)) <= SHORTCUT_ATOL:
+        return sign
+    return 0.0
+
 
 _jit = njit(cache=True, nogil=True, error_model="numpy")
 
 
 @_jit
-def spherical_wrist(w4, w5, w6, x6, target6, target_x, seed4, tol, sing):
+def spherical_wrist(w4, w5, w6, x6, target6, target_x, seed4, tol, sing, sign46):
     """θ4, θ5, θ6 with rot(ω4, θ4) rot(ω5, θ5) rot(ω6, θ6) = R_w, given R_w ω6 = ``target6`` and
     R_w x6 = ``target_x`` (axes through one point, unit vectors; ``tol``, ``sing`` the
-    dimensionless exactness and singularity tolerances).
+    dimensionless exactness and singularity tolerances; ``sign46`` the robot's
+    :func:`orthogonal_sign`).
 
     Returns (count, solutions, least_squares, singular): ``count`` 1 (least squares: the
     closest wrist) or 2 solutions, each (root4, root5, root6) with its own least-squares flag.
     """
+    if sign46 != 0.0:  # the orthogonal wrist (module docstring)
+        b = v3.dot(w5, target6)
+        c = v3.dot(v3.cross(w4, w5), target6)
+        r = v3.length2(b, c)
+        if r > sing:
+            a = sign46 * v3.dot(w4, target6)
+            n5 = v3.length2(a, r)
+            root4 = (-c / r, b / r)
+            root5 = (a / n5, sign46 * r / n5)
+            x_after4 = v3.rotate(w4, root4[0], -root4[1], target_x)
+            x6_target = v3.rotate(w5, root5[0], -root5[1], x_after4)
+            root6, ls6, _ = sp1_kernel(x6, x6_target, w6, tol)
+            second = (turned(root4), (root5[0], -root5[1]), turned(root6))
+            return 2, ((root4, root5, root6), second), (ls6, ls6), False
     wrist_a, wrist_b, ls_w, free_w, margin_w = sp2_kernel(w6, target6, w4, w5, tol)
     free4 = free_w or v3.norm(v3.reject(target6, w4)) <= sing
     if free4:  # axes 4 and 6 aligned: θ4 from the seed, θ5 by sp1 below

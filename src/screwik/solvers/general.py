@@ -870,9 +870,10 @@ def _least_squares(P, R_T, p_T, q_out, flags):
 
 
 @_jit
-def _solve_one(P, T, seed, q, flags):
+def _solve_one(P, T, q, flags):
     """One pose T (4, 4): the calling convention of :mod:`screwik.solvers._base` (returns the
-    input rotation error, or −status when T is refused)."""
+    input rotation error, or −status when T is refused; the seed in q's first row is not
+    used: no solution of a general arm is free)."""
     status, R_T, p_T, deviation = read_target(T, P[CHAIN + CHAIN_SIZE - 1])
     if status != OK:
         _clear(q, flags)

@@ -21,6 +21,11 @@ at p_w = T M⁻¹ c = e1 e2 e3 c (e_i = exp(ξ̂_i θ_i)), and the steps are, on
    R_w = (R1 R2 R3)ᵀ R_T R_Mᵀ, rot(ω4, θ4) rot(ω5, θ5) ω6 = R_w ω6. Two solutions.
 6. θ6 (eqs. (20)-(22), sp1): rot(ω6, θ6) x = R5ᵀ R4ᵀ R_w x for a unit x ⟂ ω6.
 
+   For the orthogonal wrist of nearly every arm of the family (ω6 = ±ω4 ⟂ ω5 at zero joints,
+   the GSK-RB20's included) steps 5 and 6 take a shortcut with the same answers: θ4, θ5 in
+   closed form from R_w ω6, θ6 by sp1, the second wrist solution (θ4 + π, −θ5, θ6 + π)
+   (:mod:`screwik.solvers._wrist`).
+
 Slots: solution ``4 i + 2 j + k`` takes root i of θ1, root j of θ3 and solution k of the wrist.
 
 Singular cases, flagged and solved deterministically: the wrist centre on axis 1 (θ1 free: the
@@ -61,11 +66,11 @@ from numpy.typing import NDArray
 from .. import _vec3 as v3
 from .._target import OK, read_target
 from ..families import Family, common_point, point_line_distance, require
-from ..subproblems import sp1_kernel, sp3_kernel, sp4_kernel
+from ..subproblems import sp1_kernel, sp3_setup, sp3_solve, sp4_kernel
 from ..tolerances import SINGULAR_RTOL, SOLVE_RTOL
 from ._base import KernelSolver
-from ._slots import clear_slots, free_root, turned, vec, write_slot
-from ._wrist import spherical_wrist
+from ._slots import clear_slots, free_root, seed_row, turned, vec, write_slot
+from ._wrist import orthogonal_sign, spherical_wrist
 
 if TYPE_CHECKING:
     from ..robot import Robot
@@ -80,7 +85,8 @@ _FIELDS = (
     ("cs", 3), ("c_tool", 3), ("w6_tool", 3), ("x6_tool", 3), ("w4", 3), ("w5", 3), ("w6", 3),
     ("x6", 3), ("d_lat", 1), ("d12", 1), ("reach", 1), ("offset_len", 1), ("tol_len", 1),
     ("sing_len", 1), ("tol_unit", 1), ("sing_unit", 1), ("length_scale", 1), ("w1xw2", 3),
-    ("w1xo", 3), ("cos12", 1), ("rho_min", 1), ("rho_max", 1),
+    ("w1xo", 3), ("cos12", 1), ("rho_min", 1), ("rho_max", 1), ("sign46", 1),
+    ("elbow_sp3", 6),
 )  # fmt: skip
 _OFFSET: dict[str, int] = {}
 N_PARAMS = 0
@@ -91,7 +97,8 @@ for _name, _size in _FIELDS:
 (
     W1, Q1, W2, W3, OFFSET, Q2S, Q3S, Q12, CS, C_TOOL, W6_TOOL, X6_TOOL, W4, W5, W6, X6,
     D_LAT, D12, REACH, OFFSET_LEN, TOL_LEN, SING_LEN, TOL_UNIT, SING_UNIT, LENGTH_SCALE, W1XW2,
-    W1XO, COS12, RHO_MIN, RHO_MAX,
+    W1XO, COS12, RHO_MIN, RHO_MAX, SIGN46,
+    ELBOW_SP3,
 ) = (_OFFSET[name] for name, _ in _FIELDS)  # fmt: skip
 
 
@@ -183,10 +190,11 @@ class OffsetWristGeometry:
         """The flat parameter vector the kernel reads, tolerances included."""
         L = self.length_scale
         elbow, shoulder = self._elbow_lengths()
+        cs = self.wrist_centre - self.offset
         values = {
             "w1": self.w1, "q1": self.q1, "w2": self.w2, "w3": self.w3, "offset": self.offset,
             "q2s": self.q2_shifted, "q3s": self.q3_shifted, "q12": self.q12,
-            "cs": self.wrist_centre - self.offset, "c_tool": self.wrist_centre_tool,
+            "cs": cs, "c_tool": self.wrist_centre_tool,
             "w6_tool": self.R_home.T @ self.w6, "x6_tool": self.R_home.T @ self.x6,
             "w4": self.w4, "w5": self.w5, "w6": self.w6,
             "x6": self.x6, "d_lat": self.lateral_offset,
@@ -197,6 +205,11 @@ class OffsetWristGeometry:
             "length_scale": L, "w1xw2": np.cross(self.w1, self.w2),
             "w1xo": np.cross(self.w1, self.offset), "cos12": float(self.w1 @ self.w2),
             "rho_min": abs(elbow - shoulder), "rho_max": elbow + shoulder,
+            "sign46": orthogonal_sign(self.w4, self.w5, self.w6),
+            "elbow_sp3": sp3_setup(
+                v3.as_tuple(cs - self.q3_shifted), v3.as_tuple(self.q12 - self.q3_shifted),
+                v3.as_tuple(self.w3),
+            ),
         }  # fmt: skip
         params = np.empty(N_PARAMS)
         for name, size in _FIELDS:
@@ -209,9 +222,12 @@ class OffsetWristGeometry:
 # --------------------------------------------------------------------------------------------
 
 _jit = njit(cache=True, nogil=True, error_model="numpy")
+# Called in the hot path at several sites: inlined by LLVM (forceinline) rather than called,
+# which passes its tuples through memory (measured: 0.03 µs a pose).
+_inline = njit(cache=True, nogil=True, error_model="numpy", forceinline=True)
 
 
-@_jit
+@_inline
 def _elbow(P, root1, p_wrist):
     """Steps 2 and 3 for the θ1 root (cos, sin): (p′, root_a, root_b, ls, infinite, margin).
 
@@ -228,10 +244,10 @@ def _elbow(P, root1, p_wrist):
     lateral = v3.dot(v3.rotate(w1, c1, s1, w2), to_target)
     d12 = P[D12]
     delta = math.sqrt(max(v3.dot(to_target, to_target) - lateral * lateral + d12 * d12, 0.0))
-    q3s = vec(P, Q3S)
-    root_a, root_b, ls3, free3, margin3 = sp3_kernel(
-        v3.sub(vec(P, CS), q3s), v3.sub(q12, q3s), vec(P, W3), delta, P[TOL_LEN]
-    )
+    # sp3 with p = c′ − q3′, q = q12 − q3′ about ω3, constants of the robot (packed set-up).
+    i = ELBOW_SP3
+    setup = (P[i], P[i + 1], P[i + 2], P[i + 3], P[i + 4], P[i + 5])
+    root_a, root_b, ls3, free3, margin3 = sp3_solve(setup, delta, P[TOL_LEN])
     return p_shift, root_a, root_b, ls3, free3, margin3
 
 
@@ -355,7 +371,7 @@ def _solve_pose(P, R_T, p_T, seed, cosines, sines, flags):
     q2s, q3s, q12, cs = vec(P, Q2S), vec(P, Q3S), vec(P, Q12), vec(P, CS)
     w4, w5, w6, x6 = vec(P, W4), vec(P, W5), vec(P, W6), vec(P, X6)
     tol_len, sing_len = P[TOL_LEN], P[SING_LEN]
-    tol_unit, sing_unit = P[TOL_UNIT], P[SING_UNIT]
+    tol_unit, sing_unit, sign46 = P[TOL_UNIT], P[SING_UNIT], P[SIGN46]
     sign3 = 1.0 if v3.dot(w2, w3) > 0.0 else -1.0  # axes 2, 3 parallel or antiparallel
     # The wrist needs R_target = R_T R_Mᵀ = R1 ⋯ R6 only through R_target ω6 and R_target x6.
     # R_Mᵀ ω6 and R_Mᵀ x6 are constants of the robot (tool frame), packed as W6_TOOL, X6_TOOL.
@@ -429,7 +445,7 @@ def _solve_pose(P, R_T, p_T, seed, cosines, sines, flags):
             # 5.-6. The wrist: θ4, θ5 by sp2 (rot(ω4, θ4) rot(ω5, θ5) ω6 = R_w ω6), then θ6
             # by sp1 (rot(ω6, θ6) x6 = R5ᵀ R4ᵀ R_w x6), in the shared spherical-wrist kernel.
             n_wrist, wrists, ls_w, sing_w = spherical_wrist(
-                w4, w5, w6, x6, target6, target_x, seed[3], tol_unit, sing_unit
+                w4, w5, w6, x6, target6, target_x, seed[3], tol_unit, sing_unit, sign46
             )
             for k in range(n_wrist):
                 root4, root5, root6 = wrists[k]
@@ -442,9 +458,11 @@ def _solve_pose(P, R_T, p_T, seed, cosines, sines, flags):
 
 
 @_jit
-def _solve_one(P, T, seed, q, flags):
-    """One pose T (4, 4): q (8, 6) receives the angles; returns the input rotation error, or
-    −status when T is refused (the calling convention of :mod:`screwik.solvers._base`)."""
+def _solve_one(P, T, q, flags):
+    """One pose T (4, 4): q (8, 6) holds the seed in its first row and receives the angles;
+    returns the input rotation error, or −status when T is refused (the calling convention of
+    :mod:`screwik.solvers._base`)."""
+    seed = seed_row(q)
     status, R_T, p_T, deviation = read_target(T, P[LENGTH_SCALE])
     if status != OK:
         return -float(status)

@@ -52,8 +52,8 @@ from ..families import Family, axis_pairs, common_point, point_line_distance, re
 from ..subproblems import sp1_kernel, sp2_kernel, sp3_kernel, sp4_kernel, sp5_kernel
 from ..tolerances import NEAR_FAMILY_RTOL, SINGULAR_RTOL, SOLVE_RTOL
 from ._base import KernelSolver
-from ._slots import clear_slots, free_root, turned, vec, write_slot
-from ._wrist import spherical_wrist
+from ._slots import clear_slots, free_root, seed_row, turned, vec, write_slot
+from ._wrist import orthogonal_sign, spherical_wrist
 
 if TYPE_CHECKING:
     from ..robot import Robot
@@ -70,7 +70,7 @@ _FIELDS = (
     ("mode", 1), ("w1", 3), ("w2", 3), ("w3", 3), ("q1", 3), ("q2", 3), ("q3", 3), ("meet", 3),
     ("c", 3), ("c_tool", 3), ("w6_tool", 3), ("x6_tool", 3), ("w4", 3), ("w5", 3), ("w6", 3),
     ("x6", 3), ("tol_len", 1), ("sing_len", 1), ("tol_unit", 1), ("sing_unit", 1),
-    ("length_scale", 1),
+    ("length_scale", 1), ("sign46", 1),
 )  # fmt: skip
 _OFFSET: dict[str, int] = {}
 N_PARAMS = 0
@@ -79,7 +79,7 @@ for _name, _size in _FIELDS:
     N_PARAMS += _size
 (
     MODE, W1, W2, W3, Q1, Q2, Q3, MEET, C, C_TOOL, W6_TOOL, X6_TOOL, W4, W5, W6, X6,
-    TOL_LEN, SING_LEN, TOL_UNIT, SING_UNIT, LENGTH_SCALE,
+    TOL_LEN, SING_LEN, TOL_UNIT, SING_UNIT, LENGTH_SCALE, SIGN46,
 ) = (_OFFSET[name] for name, _ in _FIELDS)  # fmt: skip
 
 
@@ -212,6 +212,7 @@ class SphericalWristGeometry:
             "x6_tool": self.R_home.T @ self.x6, "w4": self.w4, "w5": self.w5, "w6": self.w6,
             "x6": self.x6, "tol_len": SOLVE_RTOL * L, "sing_len": SINGULAR_RTOL * L,
             "tol_unit": SOLVE_RTOL, "sing_unit": SINGULAR_RTOL, "length_scale": L,
+            "sign46": orthogonal_sign(self.w4, self.w5, self.w6),
         }  # fmt: skip
         params = np.empty(N_PARAMS)
         for name, size in _FIELDS:
@@ -363,7 +364,7 @@ def _solve_pose(P, R_T, p_T, seed, cosines, sines, flags):
         t6 = v3.rotate(w3, r3[0], -r3[1], v3.rotate(w2, r2[0], -r2[1], t6))
         tx = v3.rotate(w3, r3[0], -r3[1], v3.rotate(w2, r2[0], -r2[1], tx))
         n, wrists, ls_w, sing_w = spherical_wrist(
-            w4, w5, w6, x6, t6, tx, seed[3], P[TOL_UNIT], P[SING_UNIT]
+            w4, w5, w6, x6, t6, tx, seed[3], P[TOL_UNIT], P[SING_UNIT], P[SIGN46]
         )
         for k in range(n):
             r4, r5, r6 = wrists[k]
@@ -374,9 +375,11 @@ def _solve_pose(P, R_T, p_T, seed, cosines, sines, flags):
 
 
 @_jit
-def _solve_one(P, T, seed, q, flags):
-    """One pose T (4, 4): q (8, 6) receives the angles; returns the input rotation error, or
-    −status when T is refused (the calling convention of :mod:`screwik.solvers._base`)."""
+def _solve_one(P, T, q, flags):
+    """One pose T (4, 4): q (8, 6) holds the seed in its first row and receives the angles;
+    returns the input rotation error, or −status when T is refused (the calling convention of
+    :mod:`screwik.solvers._base`)."""
+    seed = seed_row(q)
     status, R_T, p_T, deviation = read_target(T, P[LENGTH_SCALE])
     if status != OK:
         return -float(status)

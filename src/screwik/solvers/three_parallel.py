@@ -78,7 +78,7 @@ from ..solutions import UNCONVERGED
 from ..subproblems import sp1_kernel, sp3_kernel, sp6_kernel
 from ..tolerances import FK_CHECK_RTOL, NEAR_FAMILY_RTOL, SINGULAR_RTOL, SOLVE_RTOL
 from ._base import KernelSolver
-from ._slots import clear_slots, free_root, turned, vec, write_slot
+from ._slots import clear_slots, free_root, seed_row, turned, vec, write_slot
 
 if TYPE_CHECKING:
     from ..robot import Robot
@@ -487,9 +487,11 @@ def _solve_pose(P, R_T, p_T, seed, cosines, sines, flags):
 
 
 @_jit
-def _solve_one(P, T, seed, q, flags):
-    """One pose T (4, 4): q (8, 6) receives the angles; returns the input rotation error, or
-    −status when T is refused (the calling convention of :mod:`screwik.solvers._base`)."""
+def _solve_one(P, T, q, flags):
+    """One pose T (4, 4): q (8, 6) holds the seed in its first row and receives the angles;
+    returns the input rotation error, or −status when T is refused (the calling convention of
+    :mod:`screwik.solvers._base`)."""
+    seed = seed_row(q)
     status, R_T, p_T, deviation = read_target(T, P[LENGTH_SCALE])
     if status != OK:
         return -float(status)
