@@ -15,7 +15,16 @@ from numba import njit
 
 from ..solutions import LEAST_SQUARES, SINGULAR, UNCONVERGED, VALID
 
-__all__ = ["clear_slots", "free_root", "seed_row", "turned", "vec", "write_slot"]
+__all__ = [
+    "clear_slots",
+    "close_slots",
+    "free_root",
+    "open_slots",
+    "seed_row",
+    "turned",
+    "vec",
+    "write_slot",
+]
 
 _jit = njit(cache=True, nogil=True, error_model="numpy")
 
@@ -59,12 +68,29 @@ def free_root(theta):
 
 @_jit
 def clear_slots(cosines, sines, flags):
-    """Every slot missing (NaN, no flag) until a branch is written."""
-    for s in range(cosines.shape[0]):
+    """Every slot missing (NaN, no flag): a pose that is refused."""
+    cosines[:] = np.nan
+    sines[:] = np.nan
+    flags[:] = False
+
+
+@_jit
+def open_slots(flags):
+    """Start a pose: every slot unwritten (its VALID flag False). The branches are then written
+    by :func:`write_slot` and :func:`close_slots` clears the rest: a regular pose writes every
+    slot, and clearing them all first would cost 128 stores, a twentieth of a one-pose solve."""
+    for s in range(flags.shape[1]):
         flags[VALID, s] = False
-        flags[LEAST_SQUARES, s] = False
-        flags[SINGULAR, s] = False
-        flags[UNCONVERGED, s] = False
-        for j in range(6):
-            cosines[s, j] = np.nan
-            sines[s, j] = np.nan
+
+
+@_jit
+def close_slots(cosines, sines, flags):
+    """End a pose: every slot no branch wrote is missing (NaN, no flag)."""
+    for s in range(flags.shape[1]):
+        if not flags[VALID, s]:
+            flags[LEAST_SQUARES, s] = False
+            flags[SINGULAR, s] = False
+            flags[UNCONVERGED, s] = False
+            for j in range(cosines.shape[1]):
+                cosines[s, j] = np.nan
+                sines[s, j] = np.nan

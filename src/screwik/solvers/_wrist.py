@@ -12,14 +12,14 @@ seed (θ4 and θ4 + π fill the two slots), θ5 then by sp1 and θ6 as above, al
 
 **The orthogonal wrist** of nearly every industrial arm — ω6 = σ ω4 (σ = ±1) and ω5 ⟂ ω4 at zero
 joints — takes a shortcut (:func:`orthogonal_sign` decides it once per robot, to
-:data:`~screwik.tolerances.SHORTCUT_ATOL`). In the frame (ω4, ω5, ω4 × ω5),
-rot(ω4, θ4) rot(ω5, θ5) ω4 = (cos θ5, sin θ4 sin θ5, −cos θ4 sin θ5), so with
-a = σ ω4ᵀ R_w ω6, b = ω5ᵀ R_w ω6, c = (ω4 × ω5)ᵀ R_w ω6 and r = √(b² + c²) = |sin θ5|, the first
-solution — the one sp2 returns first — is (cos θ4, sin θ4) = (−c, b) / r,
-(cos θ5, sin θ5) = (a, σ r) (normalised), and the second is (θ4 + π, −θ5, θ6 + π): rot(ω4, π) flips ω5 and, ω6 being ±ω4, cancels rot(ω6, π). θ6 is
-still solved by sp1 for the computed θ4, θ5, so that its error compensates theirs (near the
-singularity θ4 and θ6 are each ill-conditioned, their sum is not). That is half the arithmetic
-of sp2 and two sp1; near the singularity (r ≤ ``sing``) the general route above is taken.
+:data:`~screwik.tolerances.SHORTCUT_ATOL`). In the frame (ω4, ω5, ω4 × ω5), rot(ω4, θ4) rot(ω5, θ5)
+ω4 = (cos θ5, sin θ4 sin θ5, −cos θ4 sin θ5), so with a = σ ω4ᵀ R_w ω6, b = ω5ᵀ R_w ω6, c = (ω4 ×
+ω5)ᵀ R_w ω6 and r = √(b² + c²) = |sin θ5|, the first solution — the one sp2 returns first — is (cos
+θ4, sin θ4) = (−c, b) / r, (cos θ5, sin θ5) = (a, σ r) (normalised), and the second is (θ4 + π, −θ5,
+θ6 + π): rot(ω4, π) flips ω5 and, ω6 being ±ω4, cancels rot(ω6, π). θ6 is still solved by sp1 for
+the computed θ4, θ5, so that its error compensates theirs (near the singularity θ4 and θ6 are each
+ill-conditioned, their sum is not). That is half the arithmetic of sp2 and two sp1; near the
+singularity (r ≤ ``sing``) the general route above is taken.
 
 Angles are carried as roots (cos θ, sin θ), the convention of :mod:`screwik.subproblems`.
 """

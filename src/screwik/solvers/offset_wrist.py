@@ -69,7 +69,16 @@ from ..families import Family, common_point, point_line_distance, require
 from ..subproblems import sp1_kernel, sp3_setup, sp3_solve, sp4_kernel
 from ..tolerances import SINGULAR_RTOL, SOLVE_RTOL
 from ._base import KernelSolver
-from ._slots import clear_slots, free_root, seed_row, turned, vec, write_slot
+from ._slots import (
+    clear_slots,
+    close_slots,
+    free_root,
+    open_slots,
+    seed_row,
+    turned,
+    vec,
+    write_slot,
+)
 from ._wrist import orthogonal_sign, spherical_wrist
 
 if TYPE_CHECKING:
@@ -365,7 +374,7 @@ def _solve_pose(P, R_T, p_T, seed, cosines, sines, flags):
 
     Missing branches get NaN; the caller turns (cos, sin) into angles.
     """
-    clear_slots(cosines, sines, flags)
+    open_slots(flags)
 
     w1, q1, w2, w3 = vec(P, W1), vec(P, Q1), vec(P, W2), vec(P, W3)
     q2s, q3s, q12, cs = vec(P, Q2S), vec(P, Q3S), vec(P, Q12), vec(P, CS)
@@ -455,6 +464,7 @@ def _solve_pose(P, R_T, p_T, seed, cosines, sines, flags):
                     ls_arm or ls2 or ls_w[k],
                     sing1 or sing3 or free2 or sing_w,
                 )  # fmt: skip
+    close_slots(cosines, sines, flags)
 
 
 @_jit

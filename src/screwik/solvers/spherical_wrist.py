@@ -52,7 +52,16 @@ from ..families import Family, axis_pairs, common_point, point_line_distance, re
 from ..subproblems import sp1_kernel, sp2_kernel, sp3_kernel, sp4_kernel, sp5_kernel
 from ..tolerances import NEAR_FAMILY_RTOL, SINGULAR_RTOL, SOLVE_RTOL
 from ._base import KernelSolver
-from ._slots import clear_slots, free_root, seed_row, turned, vec, write_slot
+from ._slots import (
+    clear_slots,
+    close_slots,
+    free_root,
+    open_slots,
+    seed_row,
+    turned,
+    vec,
+    write_slot,
+)
 from ._wrist import orthogonal_sign, spherical_wrist
 
 if TYPE_CHECKING:
@@ -347,7 +356,7 @@ def _arm(P, p_w, seed):
 @_jit
 def _solve_pose(P, R_T, p_T, seed, cosines, sines, flags):
     """Fill cos θ, sin θ (8, 6) and flags (4, 8) for the target rotation R_T and position p_T."""
-    clear_slots(cosines, sines, flags)
+    open_slots(flags)
     w1, w2, w3 = vec(P, W1), vec(P, W2), vec(P, W3)
     w4, w5, w6, x6 = vec(P, W4), vec(P, W5), vec(P, W6), vec(P, X6)
     p_w = v3.add(v3.mat_vec(R_T, vec(P, C_TOOL)), p_T)
@@ -372,6 +381,7 @@ def _solve_pose(P, R_T, p_T, seed, cosines, sines, flags):
                 cosines, sines, flags, 2 * a + k, (r1, r2, r3, r4, r5, r6),
                 lss[a] or ls_w[k], sings[a] or sing_w,
             )  # fmt: skip
+    close_slots(cosines, sines, flags)
 
 
 @_jit

@@ -78,7 +78,16 @@ from ..solutions import UNCONVERGED
 from ..subproblems import sp1_kernel, sp3_kernel, sp6_kernel
 from ..tolerances import FK_CHECK_RTOL, NEAR_FAMILY_RTOL, SINGULAR_RTOL, SOLVE_RTOL
 from ._base import KernelSolver
-from ._slots import clear_slots, free_root, seed_row, turned, vec, write_slot
+from ._slots import (
+    clear_slots,
+    close_slots,
+    free_root,
+    open_slots,
+    seed_row,
+    turned,
+    vec,
+    write_slot,
+)
 
 if TYPE_CHECKING:
     from ..robot import Robot
@@ -388,7 +397,7 @@ def _arm_target(P, y, z, root234):
 @_jit
 def _solve_pose(P, R_T, p_T, seed, cosines, sines, flags):
     """Fill cos θ, sin θ (8, 6) and flags (4, 8) for the target rotation R_T and position p_T."""
-    clear_slots(cosines, sines, flags)
+    open_slots(flags)
     k, w1, q1 = vec(P, K), vec(P, W1), vec(P, Q1)
     q2, q3, q4 = vec(P, Q2), vec(P, Q3), vec(P, Q4)
     w5, q5, w6, q6 = vec(P, W5), vec(P, Q5), vec(P, W6), vec(P, Q6)
@@ -484,6 +493,7 @@ def _solve_pose(P, R_T, p_T, seed, cosines, sines, flags):
                 sing_pair or free_6 or sing3 or free2,
             )  # fmt: skip
             flags[UNCONVERGED, 2 * i + j] = unconverged
+    close_slots(cosines, sines, flags)
 
 
 @_jit

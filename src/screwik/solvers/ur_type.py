@@ -95,7 +95,16 @@ from ..families import Family, common_point, require
 from ..subproblems import sp1_kernel, sp2_kernel, sp3_kernel, sp4_kernel
 from ..tolerances import SINGULAR_RTOL, SOLVE_RTOL
 from ._base import KernelSolver
-from ._slots import clear_slots, free_root, seed_row, turned, vec, write_slot
+from ._slots import (
+    clear_slots,
+    close_slots,
+    free_root,
+    open_slots,
+    seed_row,
+    turned,
+    vec,
+    write_slot,
+)
 
 if TYPE_CHECKING:
     from ..robot import Robot
@@ -255,7 +264,7 @@ def _solve_pose(P, R_T, p_T, seed, cosines, sines, flags):
 
     Missing branches get NaN; the caller turns (cos, sin) into angles.
     """
-    clear_slots(cosines, sines, flags)
+    open_slots(flags)
 
     w1, q1, w2, w3 = vec(P, W1), vec(P, Q1), vec(P, W2), vec(P, W3)
     w5, w6, x6, r2 = vec(P, W5), vec(P, W6), vec(P, X6), vec(P, R2)
@@ -339,6 +348,7 @@ def _solve_pose(P, R_T, p_T, seed, cosines, sines, flags):
                     ls1 or ls_w or ls5 or ls6 or ls3 or ls2,
                     sing1 or sing_w or sing3 or free2,
                 )  # fmt: skip
+    close_slots(cosines, sines, flags)
 
 
 @_jit
