@@ -36,10 +36,13 @@ sys.path.insert(0, str(HERE))
 
 from run import (  # noqa: E402  (run.py is a script next to this one)
     MM_PER_M,
+    THROUGHPUT_ROUNDS,
     Accuracy,
     Eaik,
+    _fmt_rates,
     _lat,
     _ratio,
+    _ratios,
     eaik_accuracy,
     machine_info,
     poses_in_chunks,
@@ -162,8 +165,8 @@ def render(results: dict[str, Any]) -> str:
         for n, rates in res["throughput"].items():
             s, e = rates["screwik"], rates.get("eaik")
             lines.append(
-                f"| batch of {n:,}, poses/s | {s:,.0f} | "
-                + (f"{e:,.0f} | {_ratio(s, e)} |" if e else "— | — |")
+                f"| batch of {n:,}, poses/s: best (median) of {THROUGHPUT_ROUNDS} | "
+                f"{_fmt_rates(s)} | " + (f"{_fmt_rates(e)} | {_ratios(s, e)} |" if e else "— | — |")
             )
         acc_s, acc_e = res["accuracy"]["screwik"], res["accuracy"].get("eaik")
         lines.append(

@@ -14,7 +14,7 @@ which screwik solves on the ideal model and refines. What is measured (see
   (median, p10, p90), and the compiled kernel alone (a compiled loop over the poses, without
   numba's dispatch and the Python face);
 * batch throughput: ``robot.ik(T_batch)`` against EAIK's ``IK_batched(..., num_worker_threads =
-  os.cpu_count())``, poses per second, best of 3;
+  os.cpu_count())``, poses per second, after one untimed round the best and the median of 5;
 * first-call cost of screwik (import + first ``ik``), in subprocesses with a cold and a warm numba
   cache;
 * accuracy on the same poses: the largest forward-kinematics error of the returned solutions, and
@@ -287,16 +287,32 @@ def interleaved_latency(
     return {name: _summary(s) for name, s in samples.items()}
 
 
-def best_throughput(fn: Callable[[], Any], n: int, rounds: int = 3) -> float:
-    """Poses per second of ``fn()`` (which solves ``n`` poses), best of ``rounds``."""
-    best = np.inf
+@dataclass
+class Throughput:
+    """Poses per second of a batch solve: the best and the median of the timed rounds."""
+
+    best: float
+    median: float
+
+
+#: Timed rounds of a batch solve, after one untimed round: the first large batch of a process
+#: runs up to 2x slower (fresh memory from the kernel, the thread pool waking), and single
+#: rounds on this shared 2-core machine vary by as much again.
+THROUGHPUT_ROUNDS = 5
+
+
+def best_throughput(fn: Callable[[], Any], n: int, rounds: int = THROUGHPUT_ROUNDS) -> Throughput:
+    """Poses per second of ``fn()`` (which solves ``n`` poses): one untimed round, then
+    ``rounds`` timed ones, the best and the median."""
+    fn()  # warm-up, untimed (its result freed at once)
+    times = []
     for _ in range(rounds):
         gc.collect()
         t0 = time.perf_counter()
         result = fn()
-        best = min(best, time.perf_counter() - t0)
+        times.append(time.perf_counter() - t0)
         del result
-    return n / best
+    return Throughput(n / min(times), n / float(np.median(times)))
 
 
 FIRST_CALL_SCRIPT = r"""
@@ -352,7 +368,8 @@ def time_ik(
     res: dict[str, Any],
 ) -> None:
     """Single-pose latency (interleaved with EAIK's), the kernel alone, and batch throughput
-    for each size (best of 3, EAIK's ``IK_batched`` on all cores) into ``res``."""
+    for each size (best and median of 5 after a warm-up, EAIK's ``IK_batched`` on all cores)
+    into ``res``."""
     print(f"[{name}] single-pose latency: {latency_poses} poses x {repeats} repeats", flush=True)
     T_lat = poses_in_chunks(robot, sample_joints(robot, latency_poses, rng))
     calls: dict[str, tuple[Callable[[Any], Any], Sequence[Any]]] = {
@@ -462,8 +479,13 @@ def kernel_latency(robot: Any, T: np.ndarray, repeats: int) -> Latency | None:
 # ------------------------------------------------------------------------------ report
 
 
-def _fmt_rate(x: float) -> str:
-    return f"{x:,.0f}"
+def _fmt_rates(t: Throughput) -> str:
+    return f"{t.best:,.0f} ({t.median:,.0f})"
+
+
+def _ratios(a: Throughput, b: Throughput) -> str:
+    """Best against best, median against median."""
+    return f"{a.best / b.best:.2f}x ({a.median / b.median:.2f}x)"
 
 
 def _fmt_err(x: float) -> str:
@@ -505,8 +527,8 @@ def render_family(family: str, res: dict[str, Any]) -> list[str]:
     for n, rates in res["throughput"].items():
         s, e = rates["screwik"], rates.get("eaik")
         lines.append(
-            f"| batch IK, N = {n:,}, poses/s (best of 3) | {_fmt_rate(s)} | "
-            + (f"{_fmt_rate(e)} | {_ratio(s, e)} |" if e else "— | — |")
+            f"| batch IK, N = {n:,}, poses/s: best (median) of {THROUGHPUT_ROUNDS} | "
+            f"{_fmt_rates(s)} | " + (f"{_fmt_rates(e)} | {_ratios(s, e)} |" if e else "— | — |")
         )
     for label, t in res["first_call"].items():
         lines.append(
@@ -541,10 +563,12 @@ def render_family(family: str, res: dict[str, Any]) -> list[str]:
         )
         for n, rate in cal["throughput"].items():
             exact_rate = res["throughput"].get(n, {}).get("screwik")
-            cost = f"costs {exact_rate / rate:.1f}x the exact arm's" if exact_rate else "—"
+            cost = "—"
+            if exact_rate:
+                cost = f"costs {exact_rate.best / rate.best:.1f}x the exact arm's"
             lines.append(
-                f"| calibrated: batch IK, N = {n:,}, poses/s (best of 3) | {_fmt_rate(rate)} | "
-                f"{eaik_says} | {cost} |"
+                f"| calibrated: batch IK, N = {n:,}, poses/s: best (median) of "
+                f"{THROUGHPUT_ROUNDS} | {_fmt_rates(rate)} | {eaik_says} | {cost} |"
             )
         acc = cal["accuracy"]
         lines.append(
