@@ -728,6 +728,29 @@ def test_kernels_see_one_array_type_whatever_the_input_layout() -> None:
     assert len(ow._solve_many.signatures) <= 1
 
 
+def test_one_pose_of_any_layout_gives_the_same_answer() -> None:
+    """The one-pose kernel reads a (4, 4) float64 pose with its strides as given (layout "A"):
+    Fortran order, a strided view, a row of a batch, negative strides, read-only memory, and a
+    big-endian copy (converted first) all give bit-for-bit the answer of the C-ordered pose."""
+    robot = catalog.load("gsk-rb20")
+    q = np.array([0.3, -0.4, 0.5, 1.1, 0.7, -0.2])
+    T = np.ascontiguousarray(robot.fk(q))
+    reference = robot.ik(T)
+    wide = np.zeros((4, 8))
+    wide[:, ::2] = T
+    batch = np.stack([T, 2.0 * T, T])
+    flipped = np.ascontiguousarray(T[::-1])[::-1]  # rows in reverse memory order
+    read_only = T.copy()
+    read_only.setflags(write=False)
+    big_endian = T.astype(">f8")
+    for pose in (np.asfortranarray(T), wide[:, ::2], batch[2], flipped, read_only, big_endian):
+        sol = robot.ik(pose)
+        np.testing.assert_array_equal(sol.q, reference.q)
+        np.testing.assert_array_equal(sol.valid, reference.valid)
+        np.testing.assert_array_equal(sol.singular, reference.singular)
+    assert not wide[:, ::2].flags.c_contiguous and flipped.strides[0] < 0
+
+
 def test_parallel_and_serial_batches_agree() -> None:
     """Batches of at least PARALLEL_MIN poses run the parallel kernel, smaller ones the serial
     one: the same numbers either way, and the same as one pose at a time."""

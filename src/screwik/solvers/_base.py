@@ -23,8 +23,9 @@ every family share one calling convention, so that this class is written once:
     thread pool costs more than they do (and milliseconds on a busy machine).
 
 P is the solver's packed parameter vector (read-only float64). numba compiles one specialisation
-per array type (layout, writability), several seconds each the first time: the kernels are always
-handed C-contiguous writable float64 poses and read-only seeds, copied only when an input is not
+per array type (layout, writability), several seconds each the first time: the one-pose kernel
+is always handed a float64 pose of layout "A" (any strides, as given), the batch kernels
+C-contiguous writable float64 poses and read-only seeds, copied only when an input is not
 already one.
 """
 
@@ -52,7 +53,11 @@ class Solver(Protocol):
 
 
 _ndarray, _F64, _BOOL = np.ndarray, np.dtype(np.float64), np.dtype(np.bool_)
-_POSE_SHAPE, _POSE_STRIDES = (4, 4), (32, 8)
+_POSE_SHAPE = (4, 4)
+# A (4, 4) float64 array of layout "A" (not contiguous): the one-pose kernels are compiled for
+# it, so that a pose of any strides is handed over as it is (checking C-contiguity in Python
+# costs ~0.05 µs, a thirtieth of the call).
+_ANY_POSE = np.zeros((4, 8))[:, ::2]
 _empty, _zeros = np.empty, np.zeros
 _new = object.__new__
 
@@ -122,8 +127,9 @@ def _compiled_entry(dispatcher: Any, *args: Any) -> Callable[..., Any]:
     """The compiled function numba's dispatcher runs for these arguments' types, to be called
     directly: resolving the types on every call costs the dispatcher ~0.25 µs, a sixth of a
     one-pose solve. Only for calls whose argument types are fixed by construction, as the
-    one-pose path's are (C-contiguous float64 poses made writable, read-only seeds and
-    parameters, fresh outputs); compiled (or loaded from numba's cache) here if needed."""
+    one-pose path's are (a (4, 4) float64 pose of any strides, the kernel compiled for layout
+    "A"; read-only parameters; fresh outputs); compiled (or loaded from numba's cache) here if
+    needed."""
     from numba import typeof
 
     signature = tuple(typeof(a) for a in args)
@@ -169,12 +175,9 @@ class KernelSolver:
 
     def solve(self, T: ArrayLike, seed: ArrayLike | None = None) -> IKSolutions:
         """All solutions of the poses T (..., 4, 4); see :meth:`screwik.Robot.ik`."""
-        if (
-            type(T) is _ndarray  # exactly an ndarray, C-contiguous (4, 4) float64: the kernel's
-            and T.dtype is _F64  # type (the kernel only reads T: writability does not matter)
-            and T.shape == _POSE_SHAPE
-            and T.strides == _POSE_STRIDES
-        ):
+        if type(T) is _ndarray and T.dtype is _F64 and T.shape == _POSE_SHAPE:
+            # Exactly an ndarray, (4, 4) float64, any strides: the type the one-pose kernel is
+            # compiled for (layout "A"; it only reads T, so writability does not matter).
             # One pose, written out here rather than in a helper: each Python call and
             # constructor costs ~0.07 µs, a twentieth of the whole call. The seed travels in
             # q's first row (one array argument fewer: ~0.03 µs).
@@ -186,7 +189,8 @@ class KernelSolver:
             flags = _empty(self._flags_shape, _BOOL)
             one = self._one_direct
             if one is None:
-                one = self._one_direct = _compiled_entry(self._one, self._params, T, q, flags)
+                one = _compiled_entry(self._one, self._params, _ANY_POSE, q, flags)
+                self._one_direct = one
             error = one(self._params, T, q, flags)
             if error < 0.0:
                 raise ValueError(f"T {STATUS_MESSAGES[int(-error)]}")
@@ -197,7 +201,7 @@ class KernelSolver:
             return solutions
         T = as_pose_array(T)
         if T.shape == _POSE_SHAPE:
-            return self.solve(T, seed)  # now the kernel's type: the branch above
+            return self.solve(T, seed)  # now exactly an ndarray of float64: the branch above
         if T.ndim < 2 or T.shape[-2:] != (4, 4):
             raise ValueError(f"T must have shape (..., 4, 4), got {T.shape}")
         batch = T.shape[:-2]

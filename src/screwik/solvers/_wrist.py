@@ -62,19 +62,31 @@ def spherical_wrist(w4, w5, w6, x6, target6, target_x, seed4, tol, sing, sign46)
     Returns (count, solutions, least_squares, singular): ``count`` 1 (least squares: the
     closest wrist) or 2 solutions, each (root4, root5, root6) with its own least-squares flag.
     """
-    if sign46 != 0.0:  # the orthogonal wrist (module docstring)
+    if sign46 != 0.0:  # the orthogonal wrist (module docstring), in the frame (ω4, ω5, ω4 × ω5)
+        e3 = v3.cross(w4, w5)
         b = v3.dot(w5, target6)
-        c = v3.dot(v3.cross(w4, w5), target6)
+        c = v3.dot(e3, target6)
         r = v3.length2(b, c)
         if r > sing:
             a = sign46 * v3.dot(w4, target6)
             n5 = v3.length2(a, r)
-            root4 = (-c / r, b / r)
-            root5 = (a / n5, sign46 * r / n5)
-            x_after4 = v3.rotate(w4, root4[0], -root4[1], target_x)
-            x6_target = v3.rotate(w5, root5[0], -root5[1], x_after4)
-            root6, ls6, _ = sp1_kernel(x6, x6_target, w6, tol)
-            second = (turned(root4), (root5[0], -root5[1]), turned(root6))
+            c4, s4 = -c / r, b / r
+            c5, s5 = a / n5, sign46 * r / n5
+            # θ6 by sp1 on v = R5ᵀ R4ᵀ R_w x6, its two rotations about frame axes done in
+            # frame coordinates: about ω4 by −θ4, then about ω5 by −θ5.
+            x, y, z = v3.dot(w4, target_x), v3.dot(w5, target_x), v3.dot(e3, target_x)
+            y, z = c4 * y + s4 * z, c4 * z - s4 * y
+            x, z = c5 * x - s5 * z, s5 * x + c5 * z
+            # rot(ω6, θ6) x6 = v, ω6 = σ ω4, x6 = (0, p, q) and v = (x, y, z) in the frame.
+            p, q = v3.dot(w5, x6), v3.dot(e3, x6)
+            n_p, n_v = v3.length2(p, q), v3.length2(y, z)
+            ls6 = abs(n_p - n_v) > tol or abs(x) > tol
+            rho = n_p * n_v
+            root6 = (1.0, 0.0)
+            if rho > 0.0:
+                root6 = ((p * y + q * z) / rho, sign46 * (p * z - q * y) / rho)
+            root4, root5 = (c4, s4), (c5, s5)
+            second = ((-c4, -s4), (c5, -s5), turned(root6))
             return 2, ((root4, root5, root6), second), (ls6, ls6), False
     wrist_a, wrist_b, ls_w, free_w, margin_w = sp2_kernel(w6, target6, w4, w5, tol)
     free4 = free_w or v3.norm(v3.reject(target6, w4)) <= sing

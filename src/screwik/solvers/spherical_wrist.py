@@ -49,7 +49,15 @@ from numpy.typing import NDArray
 from .. import _vec3 as v3
 from .._target import OK, read_target
 from ..families import Family, axis_pairs, common_point, point_line_distance, require
-from ..subproblems import sp1_kernel, sp2_kernel, sp3_kernel, sp4_kernel, sp5_kernel
+from ..subproblems import (
+    sp1_kernel,
+    sp2_kernel,
+    sp3_kernel,
+    sp3_setup,
+    sp3_solve,
+    sp4_kernel,
+    sp5_kernel,
+)
 from ..tolerances import NEAR_FAMILY_RTOL, SINGULAR_RTOL, SOLVE_RTOL
 from ._base import KernelSolver
 from ._slots import (
@@ -79,7 +87,7 @@ _FIELDS = (
     ("mode", 1), ("w1", 3), ("w2", 3), ("w3", 3), ("q1", 3), ("q2", 3), ("q3", 3), ("meet", 3),
     ("c", 3), ("c_tool", 3), ("w6_tool", 3), ("x6_tool", 3), ("w4", 3), ("w5", 3), ("w6", 3),
     ("x6", 3), ("tol_len", 1), ("sing_len", 1), ("tol_unit", 1), ("sing_unit", 1),
-    ("length_scale", 1), ("sign46", 1),
+    ("length_scale", 1), ("sign46", 1), ("meet12_sp3", 6),
 )  # fmt: skip
 _OFFSET: dict[str, int] = {}
 N_PARAMS = 0
@@ -88,7 +96,7 @@ for _name, _size in _FIELDS:
     N_PARAMS += _size
 (
     MODE, W1, W2, W3, Q1, Q2, Q3, MEET, C, C_TOOL, W6_TOOL, X6_TOOL, W4, W5, W6, X6,
-    TOL_LEN, SING_LEN, TOL_UNIT, SING_UNIT, LENGTH_SCALE, SIGN46,
+    TOL_LEN, SING_LEN, TOL_UNIT, SING_UNIT, LENGTH_SCALE, SIGN46, MEET12_SP3,
 ) = (_OFFSET[name] for name, _ in _FIELDS)  # fmt: skip
 
 
@@ -222,6 +230,10 @@ class SphericalWristGeometry:
             "x6": self.x6, "tol_len": SOLVE_RTOL * L, "sing_len": SINGULAR_RTOL * L,
             "tol_unit": SOLVE_RTOL, "sing_unit": SINGULAR_RTOL, "length_scale": L,
             "sign46": orthogonal_sign(self.w4, self.w5, self.w6),
+            "meet12_sp3": sp3_setup(
+                v3.as_tuple(self.wrist_centre - self.q3), v3.as_tuple(self.meet - self.q3),
+                v3.as_tuple(self.w3),
+            ),
         }  # fmt: skip
         params = np.empty(N_PARAMS)
         for name, size in _FIELDS:
@@ -237,7 +249,7 @@ _jit = njit(cache=True, nogil=True, error_model="numpy")
 _ZERO = (1.0, 0.0)
 
 
-@_jit
+@njit(cache=True, nogil=True, error_model="numpy", forceinline=True)
 def _two_axes(p, q, k1, k2, tol, sing, seed1, seed2):
     """rot(k1, θ1) rot(k2, θ2) p = q for axes through one point (sp2), with the free angles
     from the seed: q on axis 1 (θ1 = seed1 and seed1 + π, θ2 by sp1), p on axis 2 (θ2 = seed2,
@@ -283,7 +295,10 @@ def _arm(P, p_w, seed):
         return arms, valid, lss, sings
     if mode == MEET12:
         distance = v3.norm(v3.sub(p_w, meet))
-        ra, rb, ls3, free3, margin3 = sp3_kernel(v3.sub(c, q3), v3.sub(meet, q3), w3, distance, tol)
+        # sp3 with p = c − q3, q = meet − q3 about ω3, constants of the robot (packed set-up).
+        i = MEET12_SP3
+        setup = (P[i], P[i + 1], P[i + 2], P[i + 3], P[i + 4], P[i + 5])
+        ra, rb, ls3, free3, margin3 = sp3_solve(setup, distance, tol)
         for j in range(1 if ls3 else 2):
             r3 = ra if j == 0 else rb
             x = v3.add(q3, v3.rotate(w3, r3[0], r3[1], v3.sub(c, q3)))
