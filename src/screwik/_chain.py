@@ -175,6 +175,14 @@ def _solve_damped(J, e, mu, dq, A):
         for k in range(6):
             acc += J[k, r] * e[k]
         A[r, 6] = acc
+    return cholesky_solve6(A, dq)
+
+
+@_jit
+def cholesky_solve6(A, dq):
+    """dq = A⁻¹ b for the normal equations assembled in A (6, 7): the symmetric matrix in the
+    lower triangle of A[:, :6], b in A[:, 6]; A is overwritten by the factor. Returns False if
+    the matrix is not positive definite (dq is then not written)."""
     for r in range(6):  # Cholesky A = L Lᵀ in the lower triangle
         acc = A[r, r]
         for k in range(r):

@@ -59,6 +59,7 @@ from numpy.typing import NDArray
 from .. import _vec3 as v3
 from .._chain import (
     CHAIN_SIZE,
+    cholesky_solve6,
     fk_and_jacobian,
     fk_tuple,
     newton,
@@ -300,6 +301,26 @@ def _loop(P, R_T, p_T, G):
     _mul4(Tn, M_inv, G)
 
 
+@njit(cache=True, nogil=True, error_model="numpy", inline="always")
+def _roots_workspace():
+    """Fresh workspaces of :func:`_arrangement_roots`, in its argument order: we, qe (6, 3),
+    Ge (4, 4), perm (6,) int, Mc (3, 12, 12), Bqr (14, 8), beta (8,), const (14,), zr, zi
+    (MAX_DEGREE,) and info (4,)."""
+    return (
+        np.empty((6, 3)),
+        np.empty((6, 3)),
+        np.empty((4, 4)),
+        np.empty(6, dtype=np.int64),
+        np.empty((3, 12, 12)),
+        np.empty((14, 8)),
+        np.empty(8),
+        np.empty(14),
+        np.empty(MAX_DEGREE),
+        np.empty(MAX_DEGREE),
+        np.empty(4),
+    )
+
+
 @_jit
 def _arrangement_roots(P, G, k, we, qe, Ge, perm, Mc, Bqr, beta, const, zr, zi, info):
     """Set up arrangement k of the arm for the normalised loop G; all roots of det M(θ).
@@ -447,17 +468,7 @@ def _from_roots(P, R_T, p_T, G, k, tau, q_out, flags, count):
     degenerated at this pose).
     """
     C = P[CHAIN : CHAIN + CHAIN_SIZE]
-    we = np.empty((6, 3))
-    qe = np.empty((6, 3))
-    Ge = np.empty((4, 4))
-    perm = np.empty(6, dtype=np.int64)
-    Mc = np.empty((3, 12, 12))
-    Bqr = np.empty((14, 8))
-    beta = np.empty(8)
-    const = np.empty(14)
-    zr = np.empty(MAX_DEGREE)
-    zi = np.empty(MAX_DEGREE)
-    info = np.empty(4)
+    we, qe, Ge, perm, Mc, Bqr, beta, const, zr, zi, info = _roots_workspace()
     n_roots = _arrangement_roots(P, G, k, we, qe, Ge, perm, Mc, Bqr, beta, const, zr, zi, info)
     if n_roots == 0:
         return count, False, True
@@ -722,30 +733,7 @@ def _damped_step(J, e, lam, dq, A):
         for k in range(6):
             acc += J[k, r] * e[k]
         A[r, 6] = acc
-    for r in range(6):
-        acc = A[r, r]
-        for k in range(r):
-            acc -= A[r, k] * A[r, k]
-        if not acc > 0.0:
-            return False
-        diag = math.sqrt(acc)
-        A[r, r] = diag
-        for i in range(r + 1, 6):
-            acc = A[i, r]
-            for k in range(r):
-                acc -= A[i, k] * A[r, k]
-            A[i, r] = acc / diag
-    for r in range(6):
-        acc = A[r, 6]
-        for k in range(r):
-            acc -= A[r, k] * dq[k]
-        dq[r] = acc / A[r, r]
-    for r in range(5, -1, -1):
-        acc = dq[r]
-        for k in range(r + 1, 6):
-            acc -= A[k, r] * dq[k]
-        dq[r] = acc / A[r, r]
-    return True
+    return cholesky_solve6(A, dq)
 
 
 @_jit
@@ -753,17 +741,7 @@ def _root_starts(P, G, k, starts, n_starts):
     """Joint candidates at the roots nearest the unit circle (θ = arg z) of arrangement k for the
     loop G, appended to starts (n, 6) from row n_starts: the configurations where det M comes
     closest to vanishing. Returns the new number of rows."""
-    we = np.empty((6, 3))
-    qe = np.empty((6, 3))
-    Ge = np.empty((4, 4))
-    perm = np.empty(6, dtype=np.int64)
-    Mc = np.empty((3, 12, 12))
-    Bqr = np.empty((14, 8))
-    beta = np.empty(8)
-    const = np.empty(14)
-    zr = np.empty(MAX_DEGREE)
-    zi = np.empty(MAX_DEGREE)
-    info = np.empty(4)
+    we, qe, Ge, perm, Mc, Bqr, beta, const, zr, zi, info = _roots_workspace()
     n_roots = _arrangement_roots(P, G, k, we, qe, Ge, perm, Mc, Bqr, beta, const, zr, zi, info)
     dist = np.empty(MAX_DEGREE)
     for i in range(n_roots):
