@@ -23,6 +23,7 @@ __all__ = [
     "seed_row",
     "turned",
     "vec",
+    "vec6",
     "write_slot",
 ]
 
@@ -33,6 +34,13 @@ _jit = njit(cache=True, nogil=True, error_model="numpy")
 def vec(P, i):
     """The 3-vector packed at P[i : i + 3], as a tuple."""
     return (P[i], P[i + 1], P[i + 2])
+
+
+@_jit
+def vec6(P, i):
+    """The 6 numbers packed at P[i : i + 6], as a tuple (a packed :func:`~screwik.subproblems.
+    sp3_setup`)."""
+    return (P[i], P[i + 1], P[i + 2], P[i + 3], P[i + 4], P[i + 5])
 
 
 @_jit

@@ -16,10 +16,10 @@ joints — takes a shortcut (:func:`orthogonal_sign` decides it once per robot, 
 ω4 = (cos θ5, sin θ4 sin θ5, −cos θ4 sin θ5), so with a = σ ω4ᵀ R_w ω6, b = ω5ᵀ R_w ω6, c = (ω4 ×
 ω5)ᵀ R_w ω6 and r = √(b² + c²) = |sin θ5|, the first solution — the one sp2 returns first — is (cos
 θ4, sin θ4) = (−c, b) / r, (cos θ5, sin θ5) = (a, σ r) (normalised), and the second is (θ4 + π, −θ5,
-θ6 + π): rot(ω4, π) flips ω5 and, ω6 being ±ω4, cancels rot(ω6, π). θ6 is still solved by sp1 for
-the computed θ4, θ5, so that its error compensates theirs (near the singularity θ4 and θ6 are each
-ill-conditioned, their sum is not). That is half the arithmetic of sp2 and two sp1; near the
-singularity (r ≤ ``sing``) the general route above is taken.
+θ6 + π): rot(ω4, π) flips ω5 and, ω6 being ±ω4, cancels rot(ω6, π). θ6 is still solved by sp1 (in
+that frame's coordinates) for the computed θ4, θ5, so that its error compensates theirs (near the
+singularity θ4 and θ6 are each ill-conditioned, their sum is not). That is half the arithmetic of
+sp2 and two sp1; near the singularity (r ≤ ``sing``) the general route above is taken.
 
 Angles are carried as roots (cos θ, sin θ), the convention of :mod:`screwik.subproblems`.
 """
@@ -86,7 +86,7 @@ def spherical_wrist(w4, w5, w6, x6, target6, target_x, seed4, tol, sing, sign46)
             if rho > 0.0:
                 root6 = ((p * y + q * z) / rho, sign46 * (p * z - q * y) / rho)
             root4, root5 = (c4, s4), (c5, s5)
-            second = ((-c4, -s4), (c5, -s5), turned(root6))
+            second = (turned(root4), (c5, -s5), turned(root6))
             return 2, ((root4, root5, root6), second), (ls6, ls6), False
     wrist_a, wrist_b, ls_w, free_w, margin_w = sp2_kernel(w6, target6, w4, w5, tol)
     free4 = free_w or v3.norm(v3.reject(target6, w4)) <= sing

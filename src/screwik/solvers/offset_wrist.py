@@ -77,6 +77,7 @@ from ._slots import (
     seed_row,
     turned,
     vec,
+    vec6,
     write_slot,
 )
 from ._wrist import orthogonal_sign, spherical_wrist
@@ -254,9 +255,7 @@ def _elbow(P, root1, p_wrist):
     d12 = P[D12]
     delta = math.sqrt(max(v3.dot(to_target, to_target) - lateral * lateral + d12 * d12, 0.0))
     # sp3 with p = c′ − q3′, q = q12 − q3′ about ω3, constants of the robot (packed set-up).
-    i = ELBOW_SP3
-    setup = (P[i], P[i + 1], P[i + 2], P[i + 3], P[i + 4], P[i + 5])
-    root_a, root_b, ls3, free3, margin3 = sp3_solve(setup, delta, P[TOL_LEN])
+    root_a, root_b, ls3, free3, margin3 = sp3_solve(vec6(P, ELBOW_SP3), delta, P[TOL_LEN])
     return p_shift, root_a, root_b, ls3, free3, margin3
 
 

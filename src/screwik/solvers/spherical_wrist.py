@@ -68,6 +68,7 @@ from ._slots import (
     seed_row,
     turned,
     vec,
+    vec6,
     write_slot,
 )
 from ._wrist import orthogonal_sign, spherical_wrist
@@ -246,10 +247,12 @@ class SphericalWristGeometry:
 # --------------------------------------------------------------------------------------------
 
 _jit = njit(cache=True, nogil=True, error_model="numpy")
+# Inlined by LLVM (forceinline) rather than called, which passes its tuples through memory.
+_inline = njit(cache=True, nogil=True, error_model="numpy", forceinline=True)
 _ZERO = (1.0, 0.0)
 
 
-@njit(cache=True, nogil=True, error_model="numpy", forceinline=True)
+@_inline
 def _two_axes(p, q, k1, k2, tol, sing, seed1, seed2):
     """rot(k1, θ1) rot(k2, θ2) p = q for axes through one point (sp2), with the free angles
     from the seed: q on axis 1 (θ1 = seed1 and seed1 + π, θ2 by sp1), p on axis 2 (θ2 = seed2,
@@ -296,9 +299,7 @@ def _arm(P, p_w, seed):
     if mode == MEET12:
         distance = v3.norm(v3.sub(p_w, meet))
         # sp3 with p = c − q3, q = meet − q3 about ω3, constants of the robot (packed set-up).
-        i = MEET12_SP3
-        setup = (P[i], P[i + 1], P[i + 2], P[i + 3], P[i + 4], P[i + 5])
-        ra, rb, ls3, free3, margin3 = sp3_solve(setup, distance, tol)
+        ra, rb, ls3, free3, margin3 = sp3_solve(vec6(P, MEET12_SP3), distance, tol)
         for j in range(1 if ls3 else 2):
             r3 = ra if j == 0 else rb
             x = v3.add(q3, v3.rotate(w3, r3[0], r3[1], v3.sub(c, q3)))
