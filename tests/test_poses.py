@@ -334,3 +334,11 @@ def test_nearest_rotation_batch_and_reflection() -> None:
     nearest = nearest_rotation(reflection)
     assert np.linalg.det(nearest) == pytest.approx(1.0)
     assert np.allclose(nearest.T @ nearest, np.eye(3), atol=1e-14)
+
+
+def test_batches_that_do_not_broadcast_are_named() -> None:
+    """position (2, 1, 3) against angles (3, 1, 3): a ValueError naming both, with their shapes
+    (found by hypothesis in tests/test_input_validation.py: numpy's own message named neither)."""
+    expected = r"^position \(2, 1, 3\), angles \(3, 1, 3\): batch shapes do not broadcast"
+    with pytest.raises(ValueError, match=expected):
+        pose_from_xyz_fixed(np.zeros((2, 1, 3)), np.zeros((3, 1, 3)))

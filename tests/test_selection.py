@@ -227,3 +227,12 @@ def test_a_joint_bounded_on_one_side_takes_the_nearest_turn_on_that_side() -> No
     ref[:2] = [3.0, -3.0]  # beyond the bounds: the nearest allowed turn
     chosen, _ = limited.nearest(ref)
     np.testing.assert_allclose(chosen[:2], [2.5 - TWO_PI, 2.5])
+
+
+def test_reference_that_does_not_broadcast_is_named() -> None:
+    """Five poses' solutions against three reference joint vectors: a ValueError that names the
+    reference first, with both shapes (numpy's own message named neither)."""
+    robot = catalog.load("gsk-rb20")
+    sols = robot.ik(robot.fk(np.zeros((5, 6))))
+    with pytest.raises(ValueError, match=r"^reference \(3, 6\), the solutions' q \(5, 8, 6\)"):
+        sols.nearest(np.zeros((3, 6)))

@@ -6,7 +6,7 @@ nothing here uses ``assert``. Inputs are never modified: the functions return ne
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -29,6 +29,18 @@ def real_array(x: ArrayLike, name: str) -> FloatArray:
         if str(exc) == "complex":
             raise ValueError(f"{name} must be real; got complex numbers") from None
         raise ValueError(f"{name} must be an array of numbers: {exc}") from None
+
+
+def broadcast_batch(
+    arrays: Mapping[str, NDArray[np.generic]], core: Mapping[str, int]
+) -> tuple[int, ...]:
+    """The broadcast of the arrays' batch shapes (each array's shape without its last
+    ``core[name]`` dimensions), or ``ValueError`` naming the arguments, first, with their shapes."""
+    try:
+        return np.broadcast_shapes(*(a.shape[: a.ndim - core[n]] for n, a in arrays.items()))
+    except ValueError:
+        listed = ", ".join(f"{n} {a.shape}" for n, a in arrays.items())
+        raise ValueError(f"{listed}: batch shapes do not broadcast together") from None
 
 
 def as_float_array(x: ArrayLike, name: str, tail: Sequence[int] = ()) -> FloatArray:

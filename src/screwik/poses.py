@@ -22,7 +22,7 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import ArrayLike
 
-from ._validation import FloatArray, as_float_array, as_poses, check_rotation
+from ._validation import FloatArray, as_float_array, as_poses, broadcast_batch, check_rotation
 from .tolerances import SINGULAR_RTOL
 
 
@@ -117,7 +117,7 @@ def pose_from_xyz_fixed(position: ArrayLike, angles: ArrayLike) -> FloatArray:
     """
     p = as_float_array(position, "position", (3,))
     a = as_float_array(angles, "angles", (3,))
-    batch = np.broadcast_shapes(p.shape[:-1], a.shape[:-1])
+    batch = broadcast_batch({"position": p, "angles": a}, {"position": 1, "angles": 1})
     T = np.zeros((*batch, 4, 4))
     T[..., :3, :3] = _rotation_from_xyz_fixed(a)
     T[..., :3, 3] = p

@@ -11,7 +11,7 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from ._validation import as_float_array, real_array
+from ._validation import as_float_array, broadcast_batch, real_array
 
 __all__ = [
     "LEAST_SQUARES",
@@ -369,7 +369,9 @@ def _nearest(
         if np.any(w < 0.0):
             raise ValueError("weights must be non-negative")
     n_branches = q.shape[-2]
-    batch = np.broadcast_shapes(q.shape[:-2], ref.shape[:-1])
+    batch = broadcast_batch(
+        {"reference": ref, "the solutions' q": q}, {"reference": 1, "the solutions' q": 2}
+    )
     n = int(np.prod(batch))
     q_flat = np.ascontiguousarray(np.broadcast_to(q, (*batch, n_branches, 6))).reshape(n, -1, 6)
     valid_flat = np.ascontiguousarray(np.broadcast_to(valid, (*batch, n_branches)))

@@ -54,7 +54,7 @@ from numpy.typing import ArrayLike, NDArray
 
 from . import _vec3 as v3
 from ._poly import real_roots_kernel
-from ._validation import as_float_array, as_unit_vectors
+from ._validation import as_float_array, as_unit_vectors, broadcast_batch
 from .tolerances import ROOT_TOUCH_RTOL, SOLVE_RTOL
 
 __all__ = ["SubproblemSolution", "sp1", "sp2", "sp3", "sp4", "sp5", "sp6"]
@@ -342,11 +342,7 @@ def _prepare(
             arrays[name] = as_float_array(value, name, (3,))
     for name, value in scalars.items():
         arrays[name] = as_float_array(value, name)[..., None]
-    try:
-        shape = np.broadcast_shapes(*(a.shape[:-1] for a in arrays.values()))
-    except ValueError:
-        shapes = ", ".join(f"{n} {a.shape}" for n, a in arrays.items())
-        raise ValueError(f"inputs do not broadcast together: {shapes}") from None
+    shape = broadcast_batch(arrays, dict.fromkeys(arrays, 1))
     flat = []
     for name, a in arrays.items():
         width = 1 if name in scalars else 3
@@ -1103,14 +1099,6 @@ def _sp5_loop(p0, p1, p2, p3, k1, k2, k3, rtol, theta, count, ls, inf):
                 theta[i, j, m] = _angle(r[1][j][m]) if j < r[0] else math.nan
 
 
-def _batch(shapes: list[tuple[int, ...]], names: list[str]) -> tuple[int, ...]:
-    try:
-        return np.broadcast_shapes(*shapes)
-    except ValueError:
-        listed = ", ".join(f"{n} {s}" for n, s in zip(names, shapes, strict=True))
-        raise ValueError(f"inputs do not broadcast together (batch shapes): {listed}") from None
-
-
 def _counted_result(
     shape: tuple[int, ...], theta: NDArray, count: NDArray, ls: NDArray, inf: NDArray
 ) -> SubproblemSolution:
@@ -1151,9 +1139,7 @@ def sp6(h: ArrayLike, k: ArrayLike, p: ArrayLike, d: ArrayLike) -> SubproblemSol
     k_ = as_unit_vectors(as_float_array(k, "k", (4, 3)), "k")
     p_ = as_float_array(p, "p", (4, 3))
     d_ = as_float_array(d, "d", (2,))
-    shape = _batch(
-        [h_.shape[:-2], k_.shape[:-2], p_.shape[:-2], d_.shape[:-1]], ["h", "k", "p", "d"]
-    )
+    shape = broadcast_batch({"h": h_, "k": k_, "p": p_, "d": d_}, {"h": 2, "k": 2, "p": 2, "d": 1})
     flat = [
         np.ascontiguousarray(np.broadcast_to(a, (*shape, *a.shape[-2:])).reshape(-1, 4, 3))
         for a in (h_, k_, p_)
