@@ -9,17 +9,22 @@ hold no mathematics of any family.
 from __future__ import annotations
 
 import math
+from collections.abc import Mapping, Sequence
+from typing import Any
 
 import numpy as np
 from numba import njit
+from numpy.typing import NDArray
 
 from ..solutions import LEAST_SQUARES, SINGULAR, UNCONVERGED, VALID
 
 __all__ = [
     "clear_slots",
     "close_slots",
+    "field_offsets",
     "free_root",
     "open_slots",
+    "pack_fields",
     "seed_row",
     "turned",
     "vec",
@@ -28,6 +33,29 @@ __all__ = [
 ]
 
 _jit = njit(cache=True, nogil=True, error_model="numpy")
+
+Fields = Sequence[tuple[str, int]]
+
+
+def field_offsets(fields: Fields) -> tuple[dict[str, int], int]:
+    """The layout of a packed parameter vector: where each (name, size) field starts, in the
+    order given, and the total size."""
+    offsets: dict[str, int] = {}
+    n = 0
+    for name, size in fields:
+        offsets[name] = n
+        n += size
+    return offsets, n
+
+
+def pack_fields(fields: Fields, values: Mapping[str, Any]) -> NDArray[np.float64]:
+    """The packed parameter vector of ``values`` (name -> number or array, flattened) laid out
+    by :func:`field_offsets`."""
+    offsets, n = field_offsets(fields)
+    params = np.empty(n)
+    for name, size in fields:
+        params[offsets[name] : offsets[name] + size] = np.ravel(np.asarray(values[name]))
+    return params
 
 
 @_jit

@@ -79,6 +79,7 @@ from ..tolerances import (
 from . import _elimination as el
 from ._base import KernelSolver
 from ._roots import MAX_DEGREE, aberth, local_roots, trig_to_poly
+from ._slots import field_offsets, pack_fields
 
 if TYPE_CHECKING:
     from ..robot import Robot
@@ -94,11 +95,7 @@ _FIELDS = (
     ("chain", CHAIN_SIZE), ("w", 18), ("q", 18), ("M_inv", 16), ("inv_scale", 1),
     ("n_arr", 1), ("arr", 3 * MAX_ARRANGEMENTS),
 )  # fmt: skip
-_OFFSET: dict[str, int] = {}
-N_PARAMS = 0
-for _name, _size in _FIELDS:
-    _OFFSET[_name] = N_PARAMS
-    N_PARAMS += _size
+_OFFSET = field_offsets(_FIELDS)[0]
 CHAIN, W, Q, HOME_INV, INV_SCALE, N_ARR, ARR = (_OFFSET[name] for name, _ in _FIELDS)
 
 _NEWTON_ITER = 30  # quadratic from a simple root: ~3 steps; linear into a singular solution
@@ -953,9 +950,7 @@ def _pack(robot: Robot, arrangements: tuple[Arrangement, ...]) -> NDArray[np.flo
         "chain": pack_chain(robot), "w": robot.axes, "q": robot.points / L, "M_inv": M_inv,
         "inv_scale": 1.0 / L, "n_arr": float(len(arrangements)), "arr": arr,
     }  # fmt: skip
-    params = np.empty(N_PARAMS)
-    for name, size in _FIELDS:
-        params[_OFFSET[name] : _OFFSET[name] + size] = np.ravel(np.asarray(values[name]))
+    params = pack_fields(_FIELDS, values)
     params.setflags(write=False)
     return params
 

@@ -72,8 +72,10 @@ from ._base import KernelSolver
 from ._slots import (
     clear_slots,
     close_slots,
+    field_offsets,
     free_root,
     open_slots,
+    pack_fields,
     seed_row,
     turned,
     vec,
@@ -98,11 +100,7 @@ _FIELDS = (
     ("w1xo", 3), ("cos12", 1), ("rho_min", 1), ("rho_max", 1), ("sign46", 1),
     ("elbow_sp3", 6),
 )  # fmt: skip
-_OFFSET: dict[str, int] = {}
-N_PARAMS = 0
-for _name, _size in _FIELDS:
-    _OFFSET[_name] = N_PARAMS
-    N_PARAMS += _size
+_OFFSET = field_offsets(_FIELDS)[0]
 # The kernel reads the fields at these module constants (numba compiles them in), in _FIELDS order.
 (
     W1, Q1, W2, W3, OFFSET, Q2S, Q3S, Q12, CS, C_TOOL, W6_TOOL, X6_TOOL, W4, W5, W6, X6,
@@ -221,10 +219,7 @@ class OffsetWristGeometry:
                 v3.as_tuple(self.w3),
             ),
         }  # fmt: skip
-        params = np.empty(N_PARAMS)
-        for name, size in _FIELDS:
-            params[_OFFSET[name] : _OFFSET[name] + size] = np.ravel(values[name])
-        return params
+        return pack_fields(_FIELDS, values)
 
 
 # --------------------------------------------------------------------------------------------

@@ -63,8 +63,10 @@ from ._base import KernelSolver
 from ._slots import (
     clear_slots,
     close_slots,
+    field_offsets,
     free_root,
     open_slots,
+    pack_fields,
     seed_row,
     turned,
     vec,
@@ -90,11 +92,7 @@ _FIELDS = (
     ("x6", 3), ("tol_len", 1), ("sing_len", 1), ("tol_unit", 1), ("sing_unit", 1),
     ("length_scale", 1), ("sign46", 1), ("meet12_sp3", 6),
 )  # fmt: skip
-_OFFSET: dict[str, int] = {}
-N_PARAMS = 0
-for _name, _size in _FIELDS:
-    _OFFSET[_name] = N_PARAMS
-    N_PARAMS += _size
+_OFFSET = field_offsets(_FIELDS)[0]
 (
     MODE, W1, W2, W3, Q1, Q2, Q3, MEET, C, C_TOOL, W6_TOOL, X6_TOOL, W4, W5, W6, X6,
     TOL_LEN, SING_LEN, TOL_UNIT, SING_UNIT, LENGTH_SCALE, SIGN46, MEET12_SP3,
@@ -236,10 +234,7 @@ class SphericalWristGeometry:
                 v3.as_tuple(self.w3),
             ),
         }  # fmt: skip
-        params = np.empty(N_PARAMS)
-        for name, size in _FIELDS:
-            params[_OFFSET[name] : _OFFSET[name] + size] = np.ravel(values[name])
-        return params
+        return pack_fields(_FIELDS, values)
 
 
 # --------------------------------------------------------------------------------------------

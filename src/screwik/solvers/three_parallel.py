@@ -81,8 +81,10 @@ from ._base import KernelSolver
 from ._slots import (
     clear_slots,
     close_slots,
+    field_offsets,
     free_root,
     open_slots,
+    pack_fields,
     seed_row,
     turned,
     vec,
@@ -103,11 +105,7 @@ _FIELDS = (
     ("sing_len", 1), ("tol_unit", 1), ("sing_unit", 1), ("length_scale", 1),
     ("chain", CHAIN_SIZE),
 )  # fmt: skip
-_OFFSET: dict[str, int] = {}
-N_PARAMS = 0
-for _name, _size in _FIELDS:
-    _OFFSET[_name] = N_PARAMS
-    N_PARAMS += _size
+_OFFSET = field_offsets(_FIELDS)[0]
 (
     K, W1, Q1, Q2, Q3, Q4, W5, Q5, W6, Q6, K_PERP, Q6_TOOL, W6_TOOL, R_HOME,
     SIGN3, SIGN4, REACH_OUT, REACH_IN, TOL_LEN, SING_LEN, TOL_UNIT, SING_UNIT, LENGTH_SCALE,
@@ -224,10 +222,7 @@ class ThreeParallelGeometry:
             "reach_out": self.elbow_reach[1], "reach_in": self.elbow_reach[0],
             "sing_unit": SINGULAR_RTOL, "length_scale": L, "chain": self.chain,
         }  # fmt: skip
-        params = np.empty(N_PARAMS)
-        for name, size in _FIELDS:
-            params[_OFFSET[name] : _OFFSET[name] + size] = np.ravel(values[name])
-        return params
+        return pack_fields(_FIELDS, values)
 
 
 # --------------------------------------------------------------------------------------------

@@ -98,8 +98,10 @@ from ._base import KernelSolver
 from ._slots import (
     clear_slots,
     close_slots,
+    field_offsets,
     free_root,
     open_slots,
+    pack_fields,
     seed_row,
     turned,
     vec,
@@ -121,11 +123,7 @@ _FIELDS = (
     ("sign3", 1), ("sign4", 1), ("tol_len", 1), ("sing_len", 1), ("tol_unit", 1),
     ("sing_unit", 1), ("length_scale", 1),
 )  # fmt: skip
-_OFFSET: dict[str, int] = {}
-N_PARAMS = 0
-for _name, _size in _FIELDS:
-    _OFFSET[_name] = N_PARAMS
-    N_PARAMS += _size
+_OFFSET = field_offsets(_FIELDS)[0]
 # The kernel reads the fields at these module constants (numba compiles them in), in _FIELDS order.
 (
     W1, Q1, W2, W3, W5, W6, X6, R2, R3_R2, R4_R3, R2_R3, C_R4, C_TOOL, W6_TOOL, X6_TOOL, D_LAT,
@@ -220,10 +218,7 @@ class URTypeGeometry:
             "tol_len": SOLVE_RTOL * L, "sing_len": SINGULAR_RTOL * L, "tol_unit": SOLVE_RTOL,
             "sing_unit": SINGULAR_RTOL, "length_scale": L,
         }  # fmt: skip
-        params = np.empty(N_PARAMS)
-        for name, size in _FIELDS:
-            params[_OFFSET[name] : _OFFSET[name] + size] = np.ravel(values[name])
-        return params
+        return pack_fields(_FIELDS, values)
 
 
 # --------------------------------------------------------------------------------------------
