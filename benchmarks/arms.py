@@ -49,18 +49,23 @@ def _length(rng: np.random.Generator, low: float = 0.05, high: float = 0.5) -> f
     return float(rng.choice([-1.0, 1.0]) * rng.uniform(low, high))
 
 
+def random_rotation(rng: np.random.Generator) -> np.ndarray:
+    """A uniformly random rotation (3, 3): the Q of a Gaussian matrix's QR, signs fixed."""
+    Q, R = np.linalg.qr(rng.normal(size=(3, 3)))
+    Q = Q @ np.diag(np.sign(np.diag(R)))
+    if np.linalg.det(Q) < 0:
+        Q[:, 0] = -Q[:, 0]
+    return Q
+
+
 def _dh_arm(
     rng: np.random.Generator, a: list[float], alpha: list[float], d: list[float], name: str
 ) -> Robot:
     """A D-H arm with a random base placement, tool frame and joint offsets."""
 
     def frame() -> np.ndarray:
-        Q, R = np.linalg.qr(rng.normal(size=(3, 3)))
-        Q = Q @ np.diag(np.sign(np.diag(R)))
-        if np.linalg.det(Q) < 0:
-            Q[:, 0] = -Q[:, 0]
         T = np.eye(4)
-        T[:3, :3] = Q
+        T[:3, :3] = random_rotation(rng)
         T[:3, 3] = 0.2 * rng.normal(size=3)
         return T
 

@@ -34,7 +34,8 @@ import numpy as np
 HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE))
 
-from run import (  # noqa: E402  (run.py is a script next to this one)
+from arms import random_rotation  # noqa: E402  (scripts next to this one)
+from run import (  # noqa: E402
     MM_PER_M,
     THROUGHPUT_ROUNDS,
     Accuracy,
@@ -46,6 +47,7 @@ from run import (  # noqa: E402  (run.py is a script next to this one)
     eaik_accuracy,
     machine_info,
     poses_in_chunks,
+    publish,
     sample_joints,
     screwik_accuracy,
     time_ik,
@@ -54,14 +56,6 @@ from run import (  # noqa: E402  (run.py is a script next to this one)
 
 def _unit(v: np.ndarray) -> np.ndarray:
     return v / np.linalg.norm(v)
-
-
-def _rotation(rng: np.random.Generator) -> np.ndarray:
-    Q, R = np.linalg.qr(rng.normal(size=(3, 3)))
-    Q = Q @ np.diag(np.sign(np.diag(R)))
-    if np.linalg.det(Q) < 0:
-        Q[:, 0] = -Q[:, 0]
-    return Q
 
 
 def spherical_wrist_arm(seed: int, meet12: bool) -> Any:
@@ -75,11 +69,11 @@ def spherical_wrist_arm(seed: int, meet12: bool) -> Any:
     if meet12:
         q[1] = q[0]
     c = 0.6 * rng.normal(size=3)
-    F = _rotation(rng)
+    F = random_rotation(rng)
     axes = np.array([*w, F[:, 0], F[:, 1], F[:, 0]])
     points = np.array([*q, c, c, c])
     home = np.eye(4)
-    home[:3, :3] = _rotation(rng)
+    home[:3, :3] = random_rotation(rng)
     home[:3, 3] = c + 0.1 * rng.normal(size=3)
     name = "spherical-wrist, axes 1, 2 meet" if meet12 else "spherical-wrist, general"
     return Robot.from_poe(axes, points, home, name=name)
@@ -96,7 +90,7 @@ def three_parallel_arm(seed: int, reversed_axis3: bool) -> Any:
     axes = np.array([w1, k, -k if reversed_axis3 else k, k, w5, w6])
     points = 0.4 * rng.normal(size=(6, 3))
     home = np.eye(4)
-    home[:3, :3] = _rotation(rng)
+    home[:3, :3] = random_rotation(rng)
     home[:3, 3] = 0.8 * rng.normal(size=3)
     name = "three-parallel, axis 3 reversed" if reversed_axis3 else "three-parallel, general"
     return Robot.from_poe(axes, points, home, name=name)
@@ -206,11 +200,7 @@ def main(argv: list[str] | None = None) -> int:
     }
     for robot in arms():
         results["arms"][robot.name] = bench_arm(robot, args, rng)
-    report = render(results)
-    args.output.write_text(report)
-    print()
-    print(report)
-    print(f"written to {args.output}")
+    publish(render(results), args.output)
     return 0
 
 

@@ -683,6 +683,14 @@ def bench_family(
     return res, None if eaik is None else eaik.version
 
 
+def publish(report: str, path: Path) -> None:
+    """Write the report to ``path`` and print it."""
+    path.write_text(report)
+    print()
+    print(report)
+    print(f"written to {path}")
+
+
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--quick", action="store_true", help="small sizes (about a minute)")
@@ -726,11 +734,7 @@ def main(argv: list[str] | None = None) -> int:
         results["families"][family] = res
         results["eaik"] = results["eaik"] or eaik_version
 
-    report = render(results)
-    args.output.write_text(report)
-    print()
-    print(report)
-    print(f"written to {args.output}")
+    publish(render(results), args.output)
     return 0
 
 
