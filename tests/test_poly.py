@@ -276,6 +276,78 @@ def test_widely_spread_roots(spread: float) -> None:
 
 
 # ---------------------------------------------------------------------------------------------
+# The quartic's fast path (Ferrari, polished, certified) against the isolation
+# ---------------------------------------------------------------------------------------------
+
+
+def _scaled(coefficients: np.ndarray) -> tuple[float, ...]:
+    """Lowest degree first, divided by the power of two nearest the largest (as the kernel)."""
+    big = 2.0 ** math.frexp(float(np.abs(coefficients).max()))[1]
+    return tuple(float(a) / big for a in coefficients[::-1])
+
+
+def _quartic_families(rng: np.random.Generator, n: int) -> dict[str, np.ndarray]:
+    """Seeded quartics of the shapes that break closed forms, highest degree first."""
+    t = np.tan(rng.uniform(-np.pi / 2, np.pi / 2, (n, 4)) / 2)  # sp5/sp6's t = tan(ψ/2)
+    gap = 10.0 ** rng.uniform(-12, -1, n)
+    near = t.copy()
+    near[:, 1] = near[:, 0] + gap * (1.0 + np.abs(near[:, 0]))
+    spread = np.exp(rng.uniform(-20, 20, (n, 4))) * rng.choice([-1.0, 1.0], (n, 4))
+    pair = [
+        np.polymul(np.poly(t[i, :2]), [1.0, -2.0 * t[i, 2], t[i, 2] ** 2 + gap[i]])
+        for i in range(n)
+    ]
+    return {
+        "four real": np.array([np.poly(r) for r in t]),
+        "near double": np.array([np.poly(r) for r in near]),
+        "spread": np.array([np.poly(r) for r in spread]),
+        "near-real pair": np.array(pair),
+        "random coefficients": rng.normal(size=(n, 5)) * np.exp(rng.normal(0.0, 4.0, (n, 5))),
+    }
+
+
+@pytest.mark.parametrize("touch", [ROOT_TOUCH_RTOL, 0.0], ids=["touch", "strict"])
+def test_fast_quartic_agrees_with_the_isolation(touch: float) -> None:
+    """Wherever the fast path certifies its answer, the isolation (an independent algorithm:
+    derivative brackets, safeguarded Newton) finds as many roots, and both are within the
+    roots' condition bound (exact signs); the fast path certifies most regular quartics."""
+    from screwik._poly import _all_roots, _quartic_fast
+
+    rng = np.random.default_rng(2026)
+    for name, batch in _quartic_families(rng, 1500).items():
+        certified = 0
+        for coefficients in batch:
+            c = _scaled(coefficients)
+            ok, count, roots = _quartic_fast(c, touch)
+            if not ok:
+                continue
+            certified += 1
+            want, want_roots, _, _ = _all_roots(c, 4, touch)
+            assert count == want, (name, coefficients, roots, want_roots)
+            for r in roots[:count]:
+                assert_root_within(np.array(c[::-1]), float(r))
+        assert certified >= {"near double": 150, "near-real pair": 100}.get(name, 600), name
+
+
+@pytest.mark.parametrize(
+    "roots",
+    [
+        [-6.55263353e-04, 2.60748377e-06, 6.77768189e-03, 2.10797155e03],
+        [-3.39129214e04, -1.19136911e-01, 5.94557826e-09, 4.11907886e-03],
+        [-8.50250181e-08, -2.44625469e-08, 4.64600823e05, 1.11247574e08],
+    ],
+)
+def test_small_roots_beside_a_large_one_all_found(roots: list[float]) -> None:
+    """Ferrari's depressed quartic loses roots much smaller than the largest (its shift by a/4
+    cancels them): it reports a complex pair there, which the certificate must refuse. These
+    were wrongly certified by a first version that only checked p's sign at the pair's centre."""
+    coefficients = np.poly(roots)
+    got = found(coefficients)
+    assert got.size == 4, got
+    np.testing.assert_allclose(got, np.sort(roots), rtol=1e-8)
+
+
+# ---------------------------------------------------------------------------------------------
 # Batches and input checks
 # ---------------------------------------------------------------------------------------------
 

@@ -100,6 +100,7 @@ def test_every_count_occurs() -> None:
 # Singularities
 # ---------------------------------------------------------------------------------------------
 
+DOUBLE_ROOT_ATOL = 10.0 * math.sqrt(float(np.finfo(float).eps))
 SWEEP = [1e-3, 1e-5, 1e-7, 1e-9, 1e-11, 0.0]
 
 
@@ -149,7 +150,11 @@ def _elbow_extreme(robot: Robot, stretched: bool) -> float:
 @pytest.mark.parametrize("stretched", [True, False], ids=["stretched", "folded"])
 def test_elbow_stretched_or_folded(stretched: bool) -> None:
     """θ3 at the elbow's extreme: the two θ3 roots meet. Flagged singular, exact, the generating
-    joints found to the √ε the double root allows (1e-7)."""
+    joints found to the √ε the double root allows: the rounding of the elbow's distance (a few
+    ulps) splits the double root into two roots √(2δ/f″) apart, here ~0.6e-7 in θ3 and 1e-7 in
+    the θ4 that compensates it; which side of 1e-7 depends on the last bits of θ1 (9.2e-8 and
+    1.03e-7 for two quartic solvers agreeing to the root's condition number), so the bound is
+    DOUBLE_ROOT_ATOL = 10 √ε = 1.5e-7."""
     robot = make_arm("general")
     theta3 = _elbow_extreme(robot, stretched)
     if robot.axes[2] @ robot.axes[1] < 0:
@@ -159,7 +164,7 @@ def test_elbow_stretched_or_folded(stretched: bool) -> None:
     sol = ThreeParallelSolver(robot).solve(T)
     pos, ang = fk_errors(robot, sol, T)
     assert np.where(sol.exact, np.maximum(pos, ang), 0.0).max() <= FK_CHECK_RTOL
-    near = sol.exact & (joint_distance(sol.q, q) <= 1e-7)
+    near = sol.exact & (joint_distance(sol.q, q) <= DOUBLE_ROOT_ATOL)
     assert near.any(), sol.q
     assert sol.singular[near].all()
 

@@ -29,6 +29,16 @@ followed by one Newton step.
 A triple root is reported once (p′ touches zero there, so it is no extremum); the zero polynomial
 has no isolated roots and gives none.
 
+A quartic is first tried by a fast path, four times cheaper (0.19 µs against 0.8 µs for four
+real roots, Intel Xeon): Ferrari's factorisation into two quadratics (through the resolvent
+cubic's largest root), each real root polished by Newton on p to the last bit. Its answer is
+kept only under a certificate (:func:`_quartic_fast`): four roots when p changes sign at the
+midpoints between them; two when p changes sign between them and the cofactor of their
+quadratic is positive definite beyond its error bound. Anything else — no real root, a near-
+double root, a tiny root beside a large one that Ferrari's shift cancels, a failed polish — is
+left to the isolation, which decides. So the fast path never changes how many roots are found,
+only the last bits of a root, within its condition number.
+
 :func:`real_roots_kernel` is the compiled entry the subproblems call; :func:`real_roots` is the
 batched NumPy face, with coefficients highest degree first as :func:`numpy.roots` takes them.
 """
@@ -58,6 +68,12 @@ _NAN = math.nan
 # Safeguarded Newton halves the bracket at least every other step: 2 × 64 bisections of a
 # bracket within [-1, 1] reach the spacing of float64 anywhere in it.
 _MAX_STEPS = 128
+# The quartic's fast path: Newton steps allowed to polish a root of the factorisation, and how
+# far (× the touch tolerance) p must stay from zero where its certificate evaluates it.
+_POLISH_STEPS = 6
+_FAST_MARGIN = 1e3
+# Horner's rule evaluates a quartic to within 8 ε of its scale: a sign beyond 32 ε is certain.
+_SIGN_MARGIN = 32.0 * _EPS
 
 
 # --------------------------------------------------------------------------------------------
@@ -353,6 +369,180 @@ def _all_roots(c, n, touch):
     return _isolate(c, 4, extrema, m, touch)
 
 
+# --------------------------------------------------------------------------------------------
+# The quartic's fast path: Ferrari's factorisation, Newton polishing, a certificate
+# --------------------------------------------------------------------------------------------
+
+
+@_jit
+def _resolvent_root(A, B, C):
+    """The largest real root of m³ + A m² + B m + C (Cardano or Viète), polished by Newton."""
+    shift = A / 3.0
+    P = B - A * shift
+    Q = (2.0 * shift * shift - B) * shift + C
+    disc = 0.25 * Q * Q + P * P * P / 27.0
+    if disc > 0.0:  # one real root: u³ = −Q/2 ∓ √disc, the sign that avoids cancellation
+        u = np.cbrt(-0.5 * Q - math.copysign(math.sqrt(disc), Q))
+        w = u - P / (3.0 * u) if u != 0.0 else 0.0
+    elif P < 0.0:  # three real roots: the largest of Viète's
+        r = math.sqrt(-P / 3.0)
+        w = 2.0 * r * math.cos(math.acos(min(max(-0.5 * Q / (r * r * r), -1.0), 1.0)) / 3.0)
+    else:
+        w = 0.0
+    m = w - shift
+    for _ in range(2):
+        f = ((m + A) * m + B) * m + C
+        d = (3.0 * m + 2.0 * A) * m + B
+        if d == 0.0:
+            break
+        m -= f / d
+    return m
+
+
+@_jit
+def _polish(c, x):
+    """Newton's method on the quartic c from x (on its reversal in y = 1/x when |x| > 1), to the
+    last bit. Returns (root, bound): |root − the nearest root of c| ≤ bound to first order,
+    (|p| + 16 ε Σ|c_i||x|^i) / |p′| at the root; bound is infinite when Newton did not settle."""
+    reverse = abs(x) > 1.0
+    poly = _reversal(c, 4) if reverse else c
+    z = 1.0 / x if reverse else x
+    for _ in range(_POLISH_STEPS):
+        f, d = _value_and_slope(poly, 4, z)
+        if d == 0.0:
+            return x, math.inf
+        step = f / d
+        z -= step
+        if abs(step) <= 4.0 * _EPS * abs(z):
+            v, scale = _scaled_value(poly, 4, z)
+            bound = (abs(v) + 16.0 * _EPS * scale) / abs(d)
+            if not reverse:
+                return z, bound
+            if z == 0.0 or bound >= 0.5 * abs(z):
+                return x, math.inf
+            return 1.0 / z, bound / (z * z - bound * abs(z))
+    return x, math.inf
+
+
+@_jit
+def _clear_sign(c, x, want, margin):
+    """Whether p(x) has the sign ``want`` by more than ``margin`` × its evaluation scale."""
+    v, scale = _scaled_value(c, 4, x)
+    return v * want > margin * scale
+
+
+@_jit
+def _pair_is_complex(a, b, r1, e1, r2, e2):
+    """Whether x⁴ + a x³ + b x² + ... = (x − r1*)(x − r2*) q(x), with r_i* the roots within e_i
+    of r_i, has a cofactor q that is positive definite beyond its error bound: then r1*, r2*
+    are all the real roots. q = x² + u x + v, u = a + s, v = b + s u − t (s, t the sum and
+    product of the roots); its minimum v − u²/4 must exceed 16 times its error bound, from the
+    roots' bounds and the rounding of each operation. Returns (certified, −u/2: q's centre)."""
+    s = r1 + r2
+    t = r1 * r2
+    ds = e1 + e2 + _EPS * abs(s)
+    dt = abs(r2) * e1 + abs(r1) * e2 + e1 * e2 + _EPS * abs(t)
+    u = a + s
+    du = ds + 2.0 * _EPS * (abs(a) + abs(s))
+    su = s * u
+    v = b + su - t
+    dv = abs(s) * du + abs(u) * ds + dt + 3.0 * _EPS * (abs(b) + abs(su) + abs(t))
+    low = v - 0.25 * u * u
+    d_low = dv + 0.5 * abs(u) * du + 2.0 * _EPS * (abs(v) + 0.25 * u * u)
+    return low > 16.0 * d_low, -0.5 * u
+
+
+@_jit
+def _quartic_fast(c, touch):
+    """The real roots of the quartic c (c[4] != 0) by Ferrari's factorisation into two
+    quadratics, each real root polished by Newton on c, when a certificate holds.
+
+    Returns (certified, count, roots). Certificates, with signs checked by more than 32 ε of
+    the evaluation scale (beyond Horner's rounding):
+
+    * four roots: p changes sign at the three midpoints between the sorted roots, so there is
+      one root between consecutive midpoints;
+    * two roots: p changes sign between them, the cofactor of their quadratic is positive
+      definite beyond its error bound (:func:`_pair_is_complex`), and p at the cofactor's
+      centre is farther than ``_FAST_MARGIN`` × touch of its scale from zero, where the
+      isolation would report a touching double root.
+
+    No root (two complex pairs), a near-double root, a failed polish or a biquadratic's
+    degenerate resolvent is not certified and left to the isolation, which then decides.
+    """
+    nan4 = (_NAN, _NAN, _NAN, _NAN)
+    lead = c[4]
+    a, b, cc, d = c[3] / lead, c[2] / lead, c[1] / lead, c[0] / lead
+    # Depressed: x = y − a/4, y⁴ + p y² + q y + r.
+    s = 0.25 * a
+    p = b - 6.0 * s * s
+    q = cc - 2.0 * b * s + 8.0 * s * s * s
+    r = d - cc * s + b * s * s - 3.0 * s * s * s * s
+    # (y² + p/2 + m)² − 2m (y − q/(4m))² for the resolvent's largest root m > 0.
+    m = _resolvent_root(p, 0.25 * p * p - r, -0.125 * q * q)
+    if not m > 0.0:
+        return False, 0, nan4
+    root2m = math.sqrt(2.0 * m)
+    half = 0.5 * p + m
+    offset = q / (2.0 * root2m)
+    count = 0
+    roots = nan4
+    bounds = nan4
+    for sigma in (1.0, -1.0):  # y² + σ√(2m) y + p/2 + m − σ q/(2√(2m))
+        bq = sigma * root2m
+        cq = half - sigma * offset
+        disc = bq * bq - 4.0 * cq
+        if disc >= 0.0:
+            big = -0.5 * (bq + math.copysign(math.sqrt(disc), bq))
+            for y in (big, cq / big if big != 0.0 else 0.0):
+                x, bound = _polish(c, y - s)
+                if not bound < math.inf:
+                    return False, 0, nan4
+                roots = v3.put4(roots, count, x)
+                bounds = v3.put4(bounds, count, bound)
+                count += 1
+    if count == 0:
+        return False, 0, nan4
+    sign = 1.0 if lead > 0.0 else -1.0
+    if count == 2:
+        if roots[1] < roots[0]:
+            roots = (roots[1], roots[0], _NAN, _NAN)
+            bounds = (bounds[1], bounds[0], _NAN, _NAN)
+        if not _clear_sign(c, 0.5 * (roots[0] + roots[1]), -sign, _SIGN_MARGIN):
+            return False, 0, nan4
+        ok, centre = _pair_is_complex(a, b, roots[0], bounds[0], roots[1], bounds[1])
+        if not ok:
+            return False, 0, nan4
+        want = sign if (centre < roots[0]) == (centre < roots[1]) else -sign
+        if not _clear_sign(c, centre, want, _FAST_MARGIN * max(touch, _EPS)):
+            return False, 0, nan4
+        return True, 2, roots
+    roots = _sorted4(roots, 4)
+    for i in range(3):  # beyond the largest root p has the sign of c4; it alternates at each
+        want = sign if i % 2 == 1 else -sign
+        if not _clear_sign(c, 0.5 * (roots[i] + roots[i + 1]), want, _SIGN_MARGIN):
+            return False, 0, nan4
+    return True, 4, roots
+
+
+@_jit
+def _sorted4(x, n):
+    """The first n entries of a 4-tuple in increasing order (NaN after them)."""
+    a, b, cc, d = x
+    if n >= 2 and b < a:
+        a, b = b, a
+    if n >= 4:
+        if d < cc:
+            cc, d = d, cc
+        if cc < a:
+            a, cc = cc, a
+        if d < b:
+            b, d = d, b
+        if cc < b:
+            b, cc = cc, b
+    return a, b, cc, d
+
+
 @_jit
 def real_roots_kernel(c0, c1, c2, c3, c4, touch):
     """Every real root of c4 x⁴ + c3 x³ + c2 x² + c1 x + c0 (any leading zeros).
@@ -365,7 +555,12 @@ def real_roots_kernel(c0, c1, c2, c3, c4, touch):
         return 0, (_NAN, _NAN, _NAN, _NAN)
     big = 2.0 ** math.frexp(big)[1]  # a power of two: the scaling is exact
     c = (c0 / big, c1 / big, c2 / big, c3 / big, c4 / big)
-    count, roots, _, _ = _all_roots(c, _degree(c), touch)
+    n = _degree(c)
+    if n == 4:
+        certified, count, roots = _quartic_fast(c, touch)
+        if certified:
+            return count, roots
+    count, roots, _, _ = _all_roots(c, n, touch)
     return count, roots
 
 
