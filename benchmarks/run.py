@@ -295,16 +295,29 @@ class Throughput:
     median: float
 
 
-#: Timed rounds of a batch solve, after one untimed round: the first large batch of a process
-#: runs up to 2x slower (fresh memory from the kernel, the thread pool waking), and single
-#: rounds on this shared 2-core machine vary by as much again.
+#: Timed rounds of a batch solve, after WARMUP_ROUNDS untimed ones.
 THROUGHPUT_ROUNDS = 5
+#: Untimed rounds first, for at least WARMUP_SECONDS and WARMUP_ROUNDS. The first large
+#: batches of a process run up to 2.5x slower: on this machine (a Firecracker VM) memory the
+#: guest has not used recently is backed by the host on first touch, and a 1e5-pose round then
+#: spends 50-60 ms of its 80 ms in the kernel zeroing fresh 2 MB pages (the same 178 faults as a
+#: fast round; pre-touching 400 MB once removes it), for about the first 0.4 s of rounds.
+#: Each solver is timed in its own steady state, its rounds in a row: alternating them with
+#: EAIK's (whose 1e6-pose result is a list of a million pybind11 objects, whose memory the
+#: allocator keeps once freed) gives screwik fresh memory for its 400 MB output every round:
+#: 0.5-0.7 s of kernel time, 1.1-1.3 M poses/s instead of 2.9 M (measured).
+WARMUP_SECONDS = 0.5
+WARMUP_ROUNDS = 2
 
 
 def best_throughput(fn: Callable[[], Any], n: int, rounds: int = THROUGHPUT_ROUNDS) -> Throughput:
-    """Poses per second of ``fn()`` (which solves ``n`` poses): one untimed round, then
-    ``rounds`` timed ones, the best and the median."""
-    fn()  # warm-up, untimed (its result freed at once)
+    """Poses per second of ``fn()`` (which solves ``n`` poses): untimed rounds (see
+    WARMUP_SECONDS), then ``rounds`` timed ones, the best and the median."""
+    start = time.perf_counter()
+    warm = 0
+    while warm < WARMUP_ROUNDS or time.perf_counter() - start < WARMUP_SECONDS:
+        fn()  # untimed (its result freed at once)
+        warm += 1
     times = []
     for _ in range(rounds):
         gc.collect()
