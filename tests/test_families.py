@@ -201,6 +201,39 @@ def test_least_sensitive_direction_is_the_last_right_singular_vector() -> None:
         assert sigma == pytest.approx(S[-1], rel=1e-6, abs=1e-7 * S[0])
 
 
+def test_calibrated_one_pose_equals_its_batch(monkeypatch: pytest.MonkeyPatch) -> None:
+    """A calibrated arm's one-pose path (refined and widened in one compiled call, compensation
+    and the general solver only when that call reports a pose in doubt) gives bit for bit the
+    solutions and flags of the batch path, on a poorly built arm (every axis off by 1e-3 rad)
+    where all three outcomes occur: wrist-singular poses with their seeds, and one beyond
+    reach."""
+    from screwik.solvers.refined import RefinedSolver
+
+    rng = np.random.default_rng(42)
+    robot = calibrated(catalog.load("gsk-rb20"), 1e-3, 1e-3, rng)
+    q = rng.uniform(-math.pi, math.pi, (300, 6))
+    q[::5, 4] = 0.0
+    T = robot.fk(q)
+    T[7, :3, 3] = [5.0, 0.0, 1.0]  # beyond the ~2 m reach
+    seeds = rng.uniform(-math.pi, math.pi, (300, 6))
+    batch = robot.ik(T, seeds)
+    calls = {"_compensate": 0, "_fall_back": 0}
+    for name in calls:
+        original = getattr(RefinedSolver, name)
+
+        def counted(self, *args, _original=original, _name=name):  # type: ignore[no-untyped-def]
+            calls[_name] += 1
+            return _original(self, *args)
+
+        monkeypatch.setattr(RefinedSolver, name, counted)
+    for m in range(T.shape[0]):
+        one = robot.ik(T[m], seeds[m])
+        np.testing.assert_array_equal(one._flags, batch._flags[:, m])
+        np.testing.assert_array_equal(one.q, batch.q[m])
+        assert one.input_rotation_error == batch.input_rotation_error[m]
+    assert calls["_compensate"] > 0 and 0 < calls["_fall_back"] < T.shape[0], calls
+
+
 def test_large_calibrated_batch_is_solved_in_parts(monkeypatch: pytest.MonkeyPatch) -> None:
     """A calibrated arm's batch larger than CHUNK_POSES is solved part by part into one result
     (the memory of the result, not twice it): the same solutions and flags as in one piece,

@@ -280,33 +280,42 @@ def _polish(C, T, q, flags, met, poses, slots, candidates):
 
 
 @njit(cache=True, nogil=True, error_model="numpy")
+def _widen_pose(q, q_ideal, flags, met, far_move, q_out, flags_out):
+    """One pose of :func:`_widen`: q, q_ideal (K, 6), flags (4, K), met (K), into q_out
+    (K_out, 6), flags_out (4, K_out). Returns whether the pose is in doubt."""
+    K = q.shape[0]
+    F = flags.shape[0]
+    bad = False
+    any_exact = False
+    for k in range(K):
+        for j in range(6):
+            q_out[k, j] = q[k, j]
+            if abs(_wrap(q[k, j] - q_ideal[k, j])) > far_move:  # NaN: False
+                bad = True
+        for f in range(F):
+            flags_out[f, k] = flags[f, k]
+        if flags[UNCONVERGED, k] or met[k]:
+            bad = True
+        elif flags[VALID, k] and not flags[LEAST_SQUARES, k]:
+            any_exact = True
+    for k in range(K, q_out.shape[0]):
+        for j in range(6):
+            q_out[k, j] = np.nan
+        for f in range(F):
+            flags_out[f, k] = False
+    return bad or not any_exact
+
+
+@njit(cache=True, nogil=True, error_model="numpy")
 def _widen(q, q_ideal, flags, met, far_move, q_out, flags_out, doubtful):
     """Copy the family's K slots into the first K of the wide result (the rest NaN, flags
     False) and mark each pose in doubt: a branch unconverged, lost (met another) or moved
     farther than ``far_move`` from the ideal model's, or no exact solution. One pass, so that
     a calibrated arm's one-pose call pays a microsecond for it, not numpy's overheads."""
-    n, K = q.shape[0], q.shape[1]
-    F = flags.shape[0]
-    for m in range(n):
-        bad = False
-        any_exact = False
-        for k in range(K):
-            for j in range(6):
-                q_out[m, k, j] = q[m, k, j]
-                if abs(_wrap(q[m, k, j] - q_ideal[m, k, j])) > far_move:  # NaN: False
-                    bad = True
-            for f in range(F):
-                flags_out[f, m, k] = flags[f, m, k]
-            if flags[UNCONVERGED, m, k] or met[m, k]:
-                bad = True
-            elif flags[VALID, m, k] and not flags[LEAST_SQUARES, m, k]:
-                any_exact = True
-        for k in range(K, q_out.shape[1]):
-            for j in range(6):
-                q_out[m, k, j] = np.nan
-            for f in range(F):
-                flags_out[f, m, k] = False
-        doubtful[m] = bad or not any_exact
+    for m in range(q.shape[0]):
+        doubtful[m] = _widen_pose(
+            q[m], q_ideal[m], flags[:, m], met[m], far_move, q_out[m], flags_out[:, m]
+        )
 
 
 @njit(cache=True, nogil=True, parallel=True, error_model="numpy")
@@ -321,6 +330,23 @@ def _refine_serial(C, reach_gap, T, q, flags, met):
     """:func:`_refine_many` on the calling thread (small batches)."""
     for m in range(T.shape[0]):
         _refine_one(C, reach_gap, T[m], q[m], flags[:, m], met[m])
+
+
+@njit(cache=True, nogil=True, error_model="numpy")
+def _refine_and_widen(C, reach_gap, far_move, T, q, q_ideal, flags, met, q_out, flags_out):
+    """One pose in one compiled call (a calibrated arm's one-pose path): keep the ideal
+    model's branches q (K, 6) in q_ideal, refine q and flags (4, K) in place, then, unless a
+    branch is left unconverged, widen into q_out (K_out, 6), flags_out (4, K_out).
+
+    Returns 1 when a branch is unconverged (the caller compensates and widens), 2 when the
+    widened pose is in doubt (the caller asks the general solver), 0 when q_out, flags_out are
+    the answer."""
+    q_ideal[:] = q
+    _refine_one(C, reach_gap, T, q, flags, met)
+    for k in range(q.shape[0]):
+        if flags[UNCONVERGED, k]:
+            return 1
+    return 2 if _widen_pose(q, q_ideal, flags, met, far_move, q_out, flags_out) else 0
 
 
 @njit(cache=True, nogil=True, error_model="numpy")
@@ -406,6 +432,8 @@ class RefinedSolver:
 
     def _solve_part(self, T_arr: NDArray[np.float64], seed: ArrayLike | None) -> IKSolutions:
         """:meth:`solve` on one part of a batch (or all of it), T_arr C-contiguous float64."""
+        if T_arr.shape == (4, 4) and self._make_fallback is not None:
+            return self._solve_one(T_arr, seed)
         sols = self.inner.solve(T_arr, seed)  # checks T and the seed
         K = self._family_slots
         batch = sols.q.shape[:-2]
@@ -430,6 +458,33 @@ class RefinedSolver:
             flags.reshape(flags.shape[0], *batch, K),
             sols.input_rotation_error,
         )
+
+    def _solve_one(self, T: NDArray[np.float64], seed: ArrayLike | None) -> IKSolutions:
+        """One pose: refined and widened in one compiled call; :meth:`_compensate` and
+        :meth:`_fall_back` only when it reports a branch unconverged or the pose in doubt (the
+        batch path's numpy steps cost ~10 µs, more than the refinement itself)."""
+        sols = self.inner.solve(T, seed)  # checks T and the seed
+        K = self._family_slots
+        q = np.ascontiguousarray(sols.q)  # a fresh (K, 6): refined in place
+        flags = np.ascontiguousarray(sols._flags)
+        q_ideal = np.empty_like(q)
+        met = np.zeros(K, dtype=np.bool_)
+        q_out = np.empty((self.n_solutions, 6))
+        flags_out = np.empty((flags.shape[0], self.n_solutions), dtype=np.bool_)
+        status = _refine_and_widen(
+            self._chain, self._reach_gap, FALLBACK_MOVE, T, q, q_ideal, flags, met, q_out,
+            flags_out,
+        )  # fmt: skip
+        if status != 0:
+            T_flat, met_flat = T.reshape(1, 4, 4), met.reshape(1, K)
+            q_flat, flags_flat = q.reshape(1, K, 6), flags.reshape(flags.shape[0], 1, K)
+            if status == 1:
+                self._compensate(T_flat, q_flat, flags_flat, met_flat)
+            wide_q, wide_flags = self._fall_back(
+                T_flat, q_flat, flags_flat, met_flat, q_ideal.reshape(1, K, 6)
+            )
+            q_out, flags_out = wide_q[0], wide_flags[:, 0]
+        return IKSolutions._from_kernel(q_out, flags_out, sols._deviation)
 
     def _fall_back(
         self,
