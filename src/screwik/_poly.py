@@ -517,7 +517,7 @@ def _quartic_fast(c, touch):
         if not _clear_sign(c, centre, want, _FAST_MARGIN * max(touch, _EPS)):
             return False, 0, nan4
         return True, 2, roots
-    roots = _sorted4(roots, 4)
+    roots = _sorted4(roots)
     for i in range(3):  # beyond the largest root p has the sign of c4; it alternates at each
         want = sign if i % 2 == 1 else -sign
         if not _clear_sign(c, 0.5 * (roots[i] + roots[i + 1]), want, _SIGN_MARGIN):
@@ -526,20 +526,19 @@ def _quartic_fast(c, touch):
 
 
 @_jit
-def _sorted4(x, n):
-    """The first n entries of a 4-tuple in increasing order (NaN after them)."""
+def _sorted4(x):
+    """A 4-tuple in increasing order (a five-comparison sorting network)."""
     a, b, cc, d = x
-    if n >= 2 and b < a:
+    if b < a:
         a, b = b, a
-    if n >= 4:
-        if d < cc:
-            cc, d = d, cc
-        if cc < a:
-            a, cc = cc, a
-        if d < b:
-            b, d = d, b
-        if cc < b:
-            b, cc = cc, b
+    if d < cc:
+        cc, d = d, cc
+    if cc < a:
+        a, cc = cc, a
+    if d < b:
+        b, d = d, b
+    if cc < b:
+        b, cc = cc, b
     return a, b, cc, d
 
 
