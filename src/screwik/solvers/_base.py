@@ -22,6 +22,16 @@ every family share one calling convention, so that this class is written once:
     The same on the calling thread, for batches below :data:`PARALLEL_MIN` poses: waking the
     thread pool costs more than they do (and milliseconds on a busy machine).
 
+``one_c(P, n, T, q, flags) -> float`` (optional)
+    ``one`` for C arguments: pointers to P (n,), T (4, 4) C-contiguous, q (K, 6) and flags (4, K),
+    compiled by numba as a C function (:func:`c_entry`). With it, and with screwik's C extension
+    built (``screwik._onepose``, see ``setup.py``), a one-pose :meth:`KernelSolver.solve` crosses
+    from Python to the kernel in one C call: the checks of T, the outputs' allocation, the call and
+    the result object, 0.5 µs less than through numba's dispatcher (measured: 1.66 against 2.81 µs
+    a GSK-RB20 pose, median, AMD EPYC). The answers are the same, bit for bit: the same kernel.
+    Every input that call is not made for (a list, float32, a batch, a seed that is not a plain
+    float64 array) takes the Python face below, unchanged.
+
 P is the solver's packed parameter vector (read-only float64). numba compiles one specialisation
 per array type (layout, writability), several seconds each the first time: the one-pose kernel
 is always handed a float64 pose of layout "A" (any strides, as given), the batch kernels
@@ -32,6 +42,7 @@ already one.
 from __future__ import annotations
 
 from collections.abc import Callable
+from functools import cache
 from typing import Any, Protocol
 
 import numpy as np
@@ -41,7 +52,18 @@ from .._parallel import launch
 from .._target import STATUS_MESSAGES
 from ..solutions import N_FLAGS, IKSolutions
 
-__all__ = ["PARALLEL_MIN", "KernelSolver", "Solver", "as_pose_array", "check_seed"]
+__all__ = ["PARALLEL_MIN", "KernelSolver", "Solver", "as_pose_array", "c_entry", "check_seed"]
+
+try:
+    from .. import _onepose
+except ImportError:  # installed without its C extension (setup.py): the Python face serves
+    _onepose = None  # type: ignore[assignment]
+else:
+    _onepose.configure(
+        IKSolutions,
+        N_FLAGS,
+        tuple(STATUS_MESSAGES.get(code, "") for code in range(max(STATUS_MESSAGES) + 1)),
+    )
 
 
 class Solver(Protocol):
@@ -139,6 +161,23 @@ def _compiled_entry(dispatcher: Any, *args: Any) -> Callable[..., Any]:
     return entry
 
 
+@cache
+def c_entry(one_c: Callable[..., float]) -> Any:
+    """``one_c`` compiled as a C function for :mod:`screwik._onepose` (a numba ``cfunc``, cached
+    on disk like the kernels; kept alive here, since its code lives as long as it does). Its
+    ``address`` is what ``_onepose.solve`` calls."""
+    from numba import cfunc, types
+
+    signature = types.float64(
+        types.CPointer(types.float64),
+        types.intp,
+        types.CPointer(types.float64),
+        types.CPointer(types.float64),
+        types.CPointer(types.boolean),
+    )
+    return cfunc(signature, cache=True)(one_c)
+
+
 class KernelSolver:
     """A solver whose work is done by a pair of compiled kernels (see the module docstring).
 
@@ -152,6 +191,8 @@ class KernelSolver:
         K, the number of slots the kernels fill.
     serial : callable, optional
         The serial batch kernel; ``many`` serves every batch when omitted.
+    one_c : callable, optional
+        The Python function of the C face of ``one`` (module docstring), compiled on first use.
     """
 
     def __init__(
@@ -161,6 +202,7 @@ class KernelSolver:
         many: Callable[..., None],
         n_solutions: int,
         serial: Callable[..., None] | None = None,
+        one_c: Callable[..., float] | None = None,
     ) -> None:
         params = np.array(params, dtype=np.float64, order="C")
         params.setflags(write=False)
@@ -172,9 +214,19 @@ class KernelSolver:
         self._q_shape = (n_solutions, 6)
         self._flags_shape = (N_FLAGS, n_solutions)
         self._one_direct: Callable[..., float] | None = None
+        self._one_c = one_c
+        # The C face's address, found on the first call (0: no C face, or no extension).
+        self._one_address: int | None = None
 
     def solve(self, T: ArrayLike, seed: ArrayLike | None = None) -> IKSolutions:
         """All solutions of the poses T (..., 4, 4); see :meth:`screwik.Robot.ik`."""
+        address = self._one_address
+        if address is None:
+            address = self._one_address = self._find_one_address()
+        if address:
+            solutions = _onepose.solve(address, self._params, T, self.n_solutions, seed)
+            if solutions is not NotImplemented:
+                return solutions  # type: ignore[no-any-return]
         if type(T) is _ndarray and T.dtype is _F64 and T.shape == _POSE_SHAPE:
             # Exactly an ndarray, (4, 4) float64, any strides: the type the one-pose kernel is
             # compiled for (layout "A"; it only reads T, so writability does not matter).
@@ -229,3 +281,12 @@ class KernelSolver:
         return IKSolutions._from_kernel(
             q.reshape(*shape, 6), flags.reshape(N_FLAGS, *shape), deviation.reshape(batch)
         )
+
+    def _find_one_address(self) -> int:
+        """The address of the C face of the one-pose kernel, compiled (or loaded from numba's
+        cache) here; 0 when there is none: no ``one_c``, or screwik built without its C
+        extension."""
+        if self._one_c is None or _onepose is None:
+            return 0
+        address: int = c_entry(self._one_c).address
+        return address

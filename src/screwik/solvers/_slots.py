@@ -13,12 +13,13 @@ from collections.abc import Mapping, Sequence
 from typing import Any
 
 import numpy as np
-from numba import njit
+from numba import carray, njit
 from numpy.typing import NDArray
 
-from ..solutions import LEAST_SQUARES, SINGULAR, UNCONVERGED, VALID
+from ..solutions import LEAST_SQUARES, N_FLAGS, SINGULAR, UNCONVERGED, VALID
 
 __all__ = [
+    "c_arrays",
     "clear_slots",
     "close_slots",
     "field_offsets",
@@ -56,6 +57,13 @@ def pack_fields(fields: Fields, values: Mapping[str, Any]) -> NDArray[np.float64
     for name, size in fields:
         params[offsets[name] : offsets[name] + size] = np.ravel(np.asarray(values[name]))
     return params
+
+
+@_jit
+def c_arrays(P, n, T, q, flags, K):
+    """The arguments of a one-pose kernel from the pointers of its C face (see
+    :mod:`screwik.solvers._base`): P (n,), T (4, 4) C-contiguous, q (K, 6) and flags (4, K)."""
+    return carray(P, (n,)), carray(T, (4, 4)), carray(q, (K, 6)), carray(flags, (N_FLAGS, K))
 
 
 @_jit

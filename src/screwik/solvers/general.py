@@ -79,7 +79,7 @@ from ..tolerances import (
 from . import _elimination as el
 from ._base import KernelSolver
 from ._roots import MAX_DEGREE, aberth, local_roots, trig_to_poly
-from ._slots import field_offsets, pack_fields
+from ._slots import c_arrays, field_offsets, pack_fields
 
 if TYPE_CHECKING:
     from ..robot import Robot
@@ -857,6 +857,12 @@ def _solve_one(P, T, q, flags):
     return deviation
 
 
+def _solve_one_c(P, n, T, q, flags):
+    """:func:`_solve_one` with C arguments (pointers): compiled as a C function on first use
+    (:func:`~screwik.solvers._base.c_entry`), the kernel a one-pose call reaches from Python."""
+    return _solve_one(*c_arrays(P, n, T, q, flags, N_SOLUTIONS))
+
+
 @_jit
 def _solve_range(P, T, q, flags, deviation, status, start, stop):
     """Poses T[start:stop] in turn; q (n, 16, 6), flags (4, n, 16), deviation (n,), status (n,).
@@ -1105,5 +1111,10 @@ class GeneralSolver(KernelSolver):
         self.arrangements = arrangements
         self.probe_recall = score
         super().__init__(
-            _pack(robot, arrangements), _solve_one, _solve_many, N_SOLUTIONS, _solve_serial
+            _pack(robot, arrangements),
+            _solve_one,
+            _solve_many,
+            N_SOLUTIONS,
+            _solve_serial,
+            _solve_one_c,
         )

@@ -79,6 +79,7 @@ from ..subproblems import sp1_kernel, sp3_kernel, sp6_kernel
 from ..tolerances import FK_CHECK_RTOL, NEAR_FAMILY_RTOL, SINGULAR_RTOL, SOLVE_RTOL
 from ._base import KernelSolver
 from ._slots import (
+    c_arrays,
     clear_slots,
     close_slots,
     field_offsets,
@@ -506,6 +507,12 @@ def _solve_one(P, T, q, flags):
     return deviation
 
 
+def _solve_one_c(P, n, T, q, flags):
+    """:func:`_solve_one` with C arguments (pointers): compiled as a C function on first use
+    (:func:`~screwik.solvers._base.c_entry`), the kernel a one-pose call reaches from Python."""
+    return _solve_one(*c_arrays(P, n, T, q, flags, N_SOLUTIONS))
+
+
 _CHUNK = 256  # poses per task: the angle pass of a chunk runs vectorised, in cache
 
 
@@ -547,5 +554,10 @@ class ThreeParallelSolver(KernelSolver):
     def __init__(self, robot: Robot) -> None:
         self.geometry = ThreeParallelGeometry.from_robot(robot)
         super().__init__(
-            self.geometry.pack(), _solve_one, _solve_many, N_SOLUTIONS, serial=_solve_serial
+            self.geometry.pack(),
+            _solve_one,
+            _solve_many,
+            N_SOLUTIONS,
+            serial=_solve_serial,
+            one_c=_solve_one_c,
         )

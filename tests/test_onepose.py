@@ -1,0 +1,238 @@
+"""The one-pose C call (``screwik._onepose``): the same answers as the Python face, bit for bit.
+
+A one-pose ``robot.ik(T)`` of a compiled solver crosses from Python to its kernel in one C call
+(:mod:`screwik.solvers._base`). These tests hold it to the Python face it replaces, which stays
+in place for every input the C call is not made for, and for an install without the extension:
+
+* on seeded random poses, poses at the wrist and shoulder singularities, poses out of reach and
+  rounded ones, with and without a seed, the C call, the Python face and the batch kernel give
+  the same q, flags and input rotation error (the reference is the batch kernel, a separate
+  compiled path);
+* every input it does not take (a list, float32, a byte-swapped or subclassed array, a seed that
+  is a list, float32, strided or NaN) reaches the Python face and gets its answer or its error;
+* a refused pose gets the Python face's message; misuse of the C function is an error, not a
+  crash; the result's arrays are owned by the result alone (no reference leaked or lost).
+"""
+
+from __future__ import annotations
+
+import sys
+
+import numpy as np
+import pytest
+
+from screwik import catalog
+from screwik.solvers import _base
+
+ARMS = ("gsk-rb20", "ur5")
+
+
+def _poses(robot, rng: np.random.Generator) -> list[tuple[np.ndarray, np.ndarray | None]]:
+    """(pose, seed) pairs: random, wrist singular (θ5 = 0), shoulder singular (the wrist centre on
+    axis 1, as far as random joints put it there: none needed), out of reach, rounded."""
+    q = rng.uniform(-np.pi, np.pi, (40, 6))
+    q[:8, 4] = 0.0  # axes 4 and 6 aligned: θ4 from the seed
+    T = robot.fk(q)
+    far = T[8:14].copy()
+    far[:, :3, 3] *= 3.0  # beyond reach: least squares
+    rounded = np.round(T[14:20], 6)  # a pose printed to 6 digits: the rotation made exact
+    poses = [*T, *far, *rounded]
+    seeds = rng.uniform(-np.pi, np.pi, (len(poses), 6))
+    return [(p, None) for p in poses] + [(p, s) for p, s in zip(poses, seeds, strict=True)]
+
+
+def _same(a, b) -> bool:
+    return (
+        np.array_equal(a.q, b.q, equal_nan=True)
+        and np.array_equal(a._flags, b._flags)
+        and np.array_equal(a.input_rotation_error, b.input_rotation_error)
+    )
+
+
+def test_the_extension_is_built() -> None:
+    """CI and every install with a C compiler build it (setup.py); without it one-pose IK is
+    ~0.5 µs slower. A failure here means the build skipped it: see pip's log for the compiler
+    error."""
+    from screwik import _onepose  # noqa: F401
+
+    assert _base._onepose is not None
+    robot = catalog.load("gsk-rb20")
+    robot.ik(np.eye(4))
+    assert robot._ik_solver._one_address
+
+
+@pytest.mark.parametrize("name", ARMS)
+def test_c_call_equals_python_face_and_batch(name: str) -> None:
+    rng = np.random.default_rng(7)
+    robot = catalog.load(name)
+    python_face = catalog.load(name)._ik_solver
+    python_face._one_address = 0  # as without the extension
+    cases = _poses(robot, rng)
+    checked = 0
+    for T, seed in cases:
+        c_call = robot.ik(T, seed)
+        assert robot._ik_solver._one_address, "the C call did not serve"
+        face = python_face.solve(T, seed)
+        batch = robot.ik(T[None], None if seed is None else seed[None])
+        assert _same(c_call, face), (T, seed)
+        assert np.array_equal(c_call.q, batch.q[0], equal_nan=True)
+        assert np.array_equal(c_call._flags, batch._flags[:, 0])
+        assert c_call.input_rotation_error == batch.input_rotation_error[0]
+        checked += 1
+    assert checked == len(cases)
+    # The cases reach what they are meant to: singular, least-squares and rounded poses.
+    results = [robot.ik(T, seed) for T, seed in cases]
+    assert any(r.singular.any() for r in results)
+    assert any(r.least_squares.any() for r in results)
+    assert any(r.input_rotation_error > 0.0 for r in results)
+
+
+@pytest.mark.parametrize("name", ["staubli-tx2-60", "ur10e", "franka-panda-j5-locked"])
+def test_c_call_equals_batch_other_solvers(name: str) -> None:
+    """The C faces of the other closed forms (the reversed chain reaches its inner solver's)."""
+    rng = np.random.default_rng(3)
+    robot = catalog.load(name)
+    for T, seed in _poses(robot, rng)[::3]:
+        one = robot.ik(T, seed)
+        batch = robot.ik(T[None], None if seed is None else seed[None])
+        assert np.array_equal(one.q, batch.q[0], equal_nan=True)
+        assert np.array_equal(one._flags, batch._flags[:, 0])
+
+
+def _other_inputs(T: np.ndarray) -> dict[str, object]:
+    swapped = T.astype(T.dtype.newbyteorder(">"))
+
+    class Pose(np.ndarray):
+        pass
+
+    wide = np.zeros((4, 8))
+    wide[:, ::2] = T
+    return {
+        "list": T.tolist(),
+        "float32": T.astype(np.float32),
+        "byte-swapped": swapped,
+        "subclass": T.view(Pose),
+        "strided view": wide[:, ::2],
+        "Fortran order": np.asfortranarray(T),
+        "read-only": np.array(T),
+    }
+
+
+@pytest.mark.parametrize("kind", sorted(_other_inputs(np.eye(4))))
+def test_every_other_pose_input(kind: str) -> None:
+    robot = catalog.load("gsk-rb20")
+    T = robot.fk(np.array([0.3, -0.2, 0.5, 0.1, 0.7, -0.4]))
+    other = _other_inputs(T)[kind]
+    if kind == "read-only":
+        other.setflags(write=False)  # type: ignore[union-attr]
+    got, want = robot.ik(other), robot.ik(np.asarray(other, dtype=np.float64))
+    assert np.array_equal(got.q, want.q, equal_nan=True)
+    assert np.array_equal(got._flags, want._flags)
+    assert got.q.shape == (8, 6) and got.valid.shape == (8,)
+
+
+@pytest.mark.parametrize(
+    "seed",
+    [
+        [0.1, 0.2, 0.3, 0.4, 0.5, 0.6],
+        np.array([[0.1, 0.2, 0.3, 0.4, 0.5, 0.6]]),
+        np.array([0.1, 0.2, 0.3, 0.4, 0.5, 0.6], dtype=np.float32),
+        np.arange(12.0)[::2] / 10.0,
+        np.array([0.1, 0.2, 0.3, 0.4, 0.5, 0.6]).astype(">f8"),
+    ],
+    ids=["list", "(1, 6)", "float32", "strided", "byte-swapped"],
+)
+def test_every_seed_form(seed: object) -> None:
+    robot = catalog.load("ur5")
+    T = robot.fk(np.array([0.3, -0.2, 0.5, 0.1, 0.0, -0.4]))  # θ5 = 0: the seed decides
+    plain = np.ascontiguousarray(np.asarray(seed, dtype=np.float64).reshape(6))
+    got, want = robot.ik(T, seed), robot.ik(T, plain)
+    assert np.array_equal(got.q, want.q, equal_nan=True)
+    assert np.array_equal(got._flags, want._flags)
+    assert got.singular.any()
+    assert not np.array_equal(got.q, robot.ik(T).q, equal_nan=True)  # the seed was read
+
+
+@pytest.mark.parametrize(
+    ("seed", "message"),
+    [
+        (np.array([0.0, 0.0, np.nan, 0.0, 0.0, 0.0]), "seed contains NaN"),
+        (np.zeros(5), "seed must have shape"),
+        (np.zeros((2, 6)), "seed must have shape"),
+    ],
+)
+def test_bad_seeds_get_the_python_message(seed: np.ndarray, message: str) -> None:
+    robot = catalog.load("gsk-rb20")
+    with pytest.raises(ValueError, match=message):
+        robot.ik(np.eye(4), seed)
+
+
+@pytest.mark.parametrize(
+    ("change", "message"),
+    [
+        (lambda T: T.__setitem__((0, 3), np.nan), "T contains NaN or infinity"),
+        (lambda T: T.__setitem__((3, 0), 0.5), "bottom row"),
+        (lambda T: T.__setitem__((0, 0), 2.0), "not a rotation"),
+        (lambda T: T.__setitem__((0, 3), 1e9), "length scale"),
+    ],
+    ids=["NaN", "bottom row", "not a rotation", "too far"],
+)
+def test_refused_poses_get_the_python_message(change, message: str) -> None:
+    robot = catalog.load("gsk-rb20")
+    T = robot.fk(np.full(6, 0.2))
+    change(T)
+    python_face = catalog.load("gsk-rb20")._ik_solver
+    python_face._one_address = 0
+    with pytest.raises(ValueError, match=message) as c_error:
+        robot.ik(T)
+    with pytest.raises(ValueError) as face_error:
+        python_face.solve(T)
+    assert str(c_error.value) == str(face_error.value)
+
+
+def test_misuse_of_the_c_function_is_an_error() -> None:
+    from screwik import _onepose
+
+    solver = catalog.load("gsk-rb20")._ik_solver
+    solver.solve(np.eye(4))
+    address, params = solver._one_address, solver._params
+    with pytest.raises(TypeError, match="5 arguments"):
+        _onepose.solve(address, params, np.eye(4))
+    with pytest.raises(ValueError, match="K must be positive"):
+        _onepose.solve(address, params, np.eye(4), 0, None)
+    with pytest.raises(ValueError, match="null"):
+        _onepose.solve(0, params, np.eye(4), 8, None)
+    with pytest.raises(TypeError, match="params"):
+        _onepose.solve(address, params[::2], np.eye(4), 8, None)
+    assert _onepose.solve(address, params, np.eye(3), 8, None) is NotImplemented
+
+
+def test_no_reference_leaked_or_lost() -> None:
+    """The result owns its arrays (one reference each); a refusal keeps the message."""
+    robot = catalog.load("ur5")
+    T = robot.fk(np.full(6, 0.4))
+    result = robot.ik(T)
+    python_face = catalog.load("ur5")._ik_solver
+    python_face._one_address = 0
+    face = python_face.solve(T)
+    # The same counts as the result the Python face builds: held by the result alone.
+    assert sys.getrefcount(result.q) == sys.getrefcount(face.q)
+    assert sys.getrefcount(result._flags) == sys.getrefcount(face._flags)
+    assert sys.getrefcount(result) == sys.getrefcount(face)
+    assert sys.getrefcount(result._deviation) == sys.getrefcount(face._deviation)
+    bad = T.copy()
+    bad[0, 0] = np.nan
+    message = _base.STATUS_MESSAGES[1]
+    before = sys.getrefcount(message)
+    for _ in range(1000):
+        with pytest.raises(ValueError):
+            robot.ik(bad)
+    assert sys.getrefcount(message) == before
+    cls = type(result)
+    before = sys.getrefcount(cls)
+    kept = []
+    for _ in range(100):
+        kept.append(robot.ik(T))
+    assert sys.getrefcount(cls) == before + 100  # each instance holds its type
+    del kept
+    assert sys.getrefcount(cls) == before
