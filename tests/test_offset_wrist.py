@@ -723,7 +723,11 @@ def test_kernels_see_one_array_type_whatever_the_input_layout() -> None:
     for poses in (batch, np.asfortranarray(batch), np.swapaxes(batch, -1, -2).swapaxes(-1, -2)):
         for seeds in (None, np.zeros(6), np.zeros((3, 12))[:, ::2]):
             assert robot.ik(poses, seed=seeds).q.shape == (3, 8, 6)
-    assert len(ow._solve_one.signatures) == 1
+    # The one-pose kernel: compiled once for its C face (T C-contiguous), or loaded from numba's
+    # cache with it (0); the Python face's own entry (T of layout "A", which tests/test_onepose.py
+    # compiles on purpose) was never needed here.
+    assert len([s for s in ow._solve_one.signatures if s[1].layout == "C"]) <= 1
+    assert robot._ik_solver._one_direct is None
     assert len(ow._solve_serial.signatures) == 1
     assert len(ow._solve_many.signatures) <= 1
 

@@ -34,9 +34,10 @@ every family share one calling convention, so that this class is written once:
 
 P is the solver's packed parameter vector (read-only float64). numba compiles one specialisation
 per array type (layout, writability), several seconds each the first time: the one-pose kernel
-is always handed a float64 pose of layout "A" (any strides, as given), the batch kernels
-C-contiguous writable float64 poses and read-only seeds, copied only when an input is not
-already one.
+is compiled once, as its C face (every pose and seed reaches it as a plain float64 array, the
+pose copied by the C call whatever its strides) or, without the extension, for a float64 pose of
+layout "A" (any strides, as given); the batch kernels take C-contiguous writable float64 poses
+and read-only seeds, copied only when an input is not already one.
 """
 
 from __future__ import annotations
@@ -226,6 +227,15 @@ class KernelSolver:
         if address:
             solutions = _onepose.solve(address, self._params, T, self.n_solutions, seed)
             if solutions is not NotImplemented:
+                return solutions  # type: ignore[no-any-return]
+            # Not a plain float64 pose or seed: converted and checked here, then the same call
+            # (one compiled specialisation of the kernel serves every input).
+            T = as_pose_array(T)
+            if T.shape == _POSE_SHAPE:
+                seed = None if seed is None else check_seed(seed, ())
+                solutions = _onepose.solve(address, self._params, T, self.n_solutions, seed)
+                if solutions is NotImplemented:  # cannot happen: both are plain float64 now
+                    raise RuntimeError("the one-pose C call refused a checked pose and seed")
                 return solutions  # type: ignore[no-any-return]
         if type(T) is _ndarray and T.dtype is _F64 and T.shape == _POSE_SHAPE:
             # Exactly an ndarray, (4, 4) float64, any strides: the type the one-pose kernel is
