@@ -12,7 +12,7 @@ which screwik solves on the ideal model and refines. What is measured (see
 
 * single-pose latency: ``robot.ik(T)`` against EAIK's ``IK(T)``, interleaved repeats, µs per pose
   (median, p10, p90), and the compiled kernel alone (a compiled loop over the poses, without
-  numba's dispatch and the Python face);
+  the way in from Python: the C call of ``screwik._onepose`` and the Python face);
 * batch throughput: ``robot.ik(T_batch)`` against EAIK's ``IK_batched(..., num_worker_threads =
   os.cpu_count())``, poses per second, after one untimed round the best and the median of 5;
 * first-call cost of screwik (import + first ``ik``), in subprocesses with a cold and a warm numba
@@ -455,9 +455,9 @@ def recovered_fraction(robot: Any, q: np.ndarray, T: np.ndarray) -> float:
 def kernel_latency(robot: Any, T: np.ndarray, repeats: int) -> Latency | None:
     """µs per pose of the family's one-pose kernel ``one(P, T, q, flags) -> float``
     (the convention of screwik.solvers._base: the seed in q's first row) called from a
-    compiled loop: the solve without
-    numba's dispatch and the Python face. A reversed arm's inner solver is timed on the inverted
-    poses (the reversal itself is numpy work outside the kernel)."""
+    compiled loop: the solve without the way in from Python (the C call of screwik._onepose,
+    the Python face). A reversed arm's inner solver is timed on the inverted poses (the
+    reversal itself is numpy work outside the kernel)."""
     from numba import njit
 
     from screwik.solvers.reversed import ReversedSolver, inverse_poses
@@ -628,7 +628,8 @@ def render(results: dict[str, Any]) -> str:
         "rows not flagged `is_LS`; both checked with screwik's `fk`. Latency ratio = EAIK time / "
         "screwik time; throughput ratio = screwik rate / EAIK rate. The kernel row times the "
         "family's compiled one-pose kernel in a compiled loop: the rest of a `robot.ik(T)` call "
-        "is numba's dispatch and the Python face."
+        "is the way in from Python: the C call of `screwik._onepose` (checks, outputs, result) "
+        "and the Python face."
     )
     return "\n".join(lines) + "\n"
 

@@ -27,10 +27,11 @@ every family share one calling convention, so that this class is written once:
     compiled by numba as a C function (:func:`c_entry`). With it, and with screwik's C extension
     built (``screwik._onepose``, see ``setup.py``), a one-pose :meth:`KernelSolver.solve` crosses
     from Python to the kernel in one C call: the checks of T, the outputs' allocation, the call and
-    the result object, 0.5 µs less than through numba's dispatcher (measured: 1.66 against 2.81 µs
-    a GSK-RB20 pose, median, AMD EPYC). The answers are the same, bit for bit: the same kernel.
-    Every input that call is not made for (a list, float32, a batch, a seed that is not a plain
-    float64 array) takes the Python face below, unchanged.
+    the result object: a GSK-RB20 pose took 2.20 µs against 2.86 through numba's dispatcher
+    (``benchmarks/run.py`` medians, AMD EPYC, 2026-12-19). The answers are the same, bit for
+    bit: the same kernel. A pose or seed that call is not made for (a list, float32, strided
+    seeds) is converted by the Python face below and then solved by the same call; batches take
+    the Python face, unchanged.
 
 P is the solver's packed parameter vector (read-only float64). numba compiles one specialisation
 per array type (layout, writability), several seconds each the first time: the one-pose kernel
