@@ -207,6 +207,23 @@ def test_misuse_of_the_c_function_is_an_error() -> None:
     assert _onepose.solve(address, params, np.eye(3), 8, None) is NotImplemented
 
 
+@pytest.mark.parametrize("returned", [-99.0, -0.5, float("nan")])
+def test_a_kernel_answer_that_is_no_status_is_an_error(returned: float) -> None:
+    """Not a refusal screwik's kernels make (their -status is one of STATUS_MESSAGES): said, not
+    read as a message index or as an answer."""
+    from numba import cfunc
+
+    from screwik import _onepose
+
+    def odd(P, n, T, q, flags):  # type: ignore[no-untyped-def]
+        return returned
+
+    kernel = cfunc(_base.c_signature())(odd)
+    params = catalog.load("gsk-rb20")._ik_solver._params
+    with pytest.raises(RuntimeError, match="unknown refusal"):
+        _onepose.solve(kernel.address, params, np.eye(4), 8, None)
+
+
 def test_no_reference_leaked_or_lost() -> None:
     """The result owns its arrays (one reference each); a refusal keeps the message."""
     robot = catalog.load("ur5")

@@ -156,13 +156,15 @@ solve(PyObject *self, PyObject *const *args, Py_ssize_t nargs)
 
     PyObject *result = NULL, *deviation = NULL;
     if (!(error >= 0.0)) {
-        Py_ssize_t status = isnan(error) ? 0 : (Py_ssize_t)(-error);
-        if (status > 0 && status < PyTuple_GET_SIZE(messages)) {
-            PyErr_Format(PyExc_ValueError, "T %U", PyTuple_GET_ITEM(messages, status));
+        double code = -error; /* NaN fails both comparisons */
+        if (code >= 1.0 && code < (double)PyTuple_GET_SIZE(messages)) {
+            PyErr_Format(PyExc_ValueError, "T %U",
+                         PyTuple_GET_ITEM(messages, (Py_ssize_t)code));
         }
         else {
-            PyErr_Format(PyExc_RuntimeError, "the one-pose kernel returned no status (%zd)",
-                         status);
+            /* never for screwik's kernels, which return -status with a known status */
+            PyErr_Format(PyExc_RuntimeError,
+                         "the one-pose kernel at address %R returned an unknown refusal", args[0]);
         }
         goto done;
     }

@@ -163,21 +163,28 @@ def _compiled_entry(dispatcher: Any, *args: Any) -> Callable[..., Any]:
     return entry
 
 
-@cache
-def c_entry(one_c: Callable[..., float]) -> Any:
-    """``one_c`` compiled as a C function for :mod:`screwik._onepose` (a numba ``cfunc``, cached
-    on disk like the kernels; kept alive here, since its code lives as long as it does). Its
-    ``address`` is what ``_onepose.solve`` calls."""
-    from numba import cfunc, types
+def c_signature() -> Any:
+    """The numba signature of a one-pose kernel's C face: ``double one_c(const double *P, intp
+    n, const double *T, double *q, bool *flags)``, what :mod:`screwik._onepose` calls."""
+    from numba import types
 
-    signature = types.float64(
+    return types.float64(
         types.CPointer(types.float64),
         types.intp,
         types.CPointer(types.float64),
         types.CPointer(types.float64),
         types.CPointer(types.boolean),
     )
-    return cfunc(signature, cache=True)(one_c)
+
+
+@cache
+def c_entry(one_c: Callable[..., float]) -> Any:
+    """``one_c`` compiled as a C function for :mod:`screwik._onepose` (a numba ``cfunc`` of
+    :func:`c_signature`, cached on disk like the kernels; kept alive here, since its code lives
+    as long as it does). Its ``address`` is what ``_onepose.solve`` calls."""
+    from numba import cfunc
+
+    return cfunc(c_signature(), cache=True)(one_c)
 
 
 class KernelSolver:
