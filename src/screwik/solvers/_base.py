@@ -94,13 +94,17 @@ def as_pose_array(T: Any) -> NDArray[np.float64]:
     ValueError
         For complex input (its imaginary part would be dropped silently) or non-numbers.
     """
-    if (isinstance(T, np.ndarray) and T.dtype.kind == "c") or np.iscomplexobj(T):
-        raise ValueError("T must be real; got complex numbers")
-    try:
-        arr = np.asarray(T, dtype=np.float64)
-    except (TypeError, ValueError, OverflowError) as exc:
-        raise ValueError(f"T must be an array of numbers: {exc}") from None
-    if arr.flags.c_contiguous and arr.flags.writeable:
+    if type(T) is _ndarray and T.dtype is _F64:  # the usual input: nothing to convert or refuse
+        arr = T
+    else:
+        if (isinstance(T, np.ndarray) and T.dtype.kind == "c") or np.iscomplexobj(T):
+            raise ValueError("T must be real; got complex numbers")
+        try:
+            arr = np.asarray(T, dtype=np.float64)
+        except (TypeError, ValueError, OverflowError) as exc:
+            raise ValueError(f"T must be an array of numbers: {exc}") from None
+    flags = arr.flags
+    if flags.c_contiguous and flags.writeable:
         return arr
     return np.array(arr, order="C")
 

@@ -1,0 +1,144 @@
+"""One-pose ``robot.ik(T)`` through the C call and through the Python face, beside EAIK's ``IK(T)``.
+
+Usage::
+
+    python benchmarks/onepose.py [--repeats N] [--output PATH]
+
+``screwik._onepose`` (``src/screwik/_onepose.c``) takes a one-pose call from Python to the
+compiled kernel in one C call; without it (an install with no C compiler) the Python face calls
+numba's compiled entry. This script times both ways on the same solver (the Python face forced
+by ``solver._one_address = 0``, as an install without the extension has it) and EAIK, interleaved:
+in each repeat the three run over the same 200 poses, in an order that rotates between repeats,
+garbage collection off. One arm per family (the GSK-RB20, the UR5 and the arms of
+``benchmarks/families.py``). Reported: µs per pose, median (p10 to p90) over the repeats, and
+each screwik time as a fraction of EAIK's (≤ 0.5 is the project's target). Written to
+``benchmarks/onepose.md`` headed by the machine.
+"""
+
+from __future__ import annotations
+
+import argparse
+import gc
+import sys
+import time
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+HERE = Path(__file__).resolve().parent
+sys.path.insert(0, str(HERE))
+
+from families import arms as family_arms  # noqa: E402  (scripts next to this one)
+from run import Eaik, machine_info, publish, sample_joints  # noqa: E402
+from screwik import catalog  # noqa: E402
+
+N_POSES = 200
+
+
+def _python_face(robot: Any) -> Any:
+    """A second solver of the same robot that never takes the C call."""
+    from screwik.solvers import solver_for
+
+    solver = solver_for(robot)
+    inner = getattr(solver, "inner", solver)  # a reversed arm's closed form
+    inner._one_address = 0
+    return solver
+
+
+def bench(robot: Any, repeats: int, rng: np.random.Generator) -> dict[str, Any] | None:
+    eaik = Eaik.build(robot)
+    if eaik is None:
+        return None
+    T = robot.fk(sample_joints(robot, N_POSES, rng))
+    poses = [np.ascontiguousarray(t) for t in T]
+    eaik_poses = [np.ascontiguousarray(t) for t in eaik.convert(T)]
+    face = _python_face(robot)
+    ik, face_solve, eaik_ik = robot.ik, face.solve, eaik.solver.IK
+    for t in poses[:5]:  # compile / load both ways, check they agree
+        a, b = ik(t), face_solve(t)
+        assert np.array_equal(a.q, b.q, equal_nan=True), robot.name
+
+    def run_c() -> None:
+        for t in poses:
+            ik(t)
+
+    def run_face() -> None:
+        for t in poses:
+            face_solve(t)
+
+    def run_eaik() -> None:
+        for t in eaik_poses:
+            eaik_ik(t)
+
+    runs = {"C call": run_c, "Python face": run_face, "EAIK": run_eaik}
+    times: dict[str, list[float]] = {k: [] for k in runs}
+    names = list(runs)
+    gc.disable()
+    try:
+        for r in range(repeats):
+            order = names[r % 3 :] + names[: r % 3]
+            for k in order:
+                t0 = time.perf_counter()
+                runs[k]()
+                times[k].append((time.perf_counter() - t0) / N_POSES * 1e6)
+    finally:
+        gc.enable()
+    out: dict[str, Any] = {"robot": robot.name}
+    e = np.array(times["EAIK"])
+    for k, v in times.items():
+        arr = np.array(v)
+        out[k] = (np.median(arr), np.percentile(arr, 10), np.percentile(arr, 90))
+        out[k + " ratio"] = float(np.median(arr / e))
+    return out
+
+
+def render(rows: list[dict[str, Any]], info: dict[str, str], repeats: int) -> str:
+    lines = ["# One-pose IK: the C call, the Python face and EAIK", ""]
+    lines += [f"- {k}: {v}" for k, v in info.items()]
+    lines += [
+        f"- {N_POSES} poses, {repeats} interleaved repeats (order rotating), seed 0",
+        "",
+        "| arm | C call, µs | Python face, µs | EAIK `IK(T)`, µs | C call / EAIK | "
+        "Python face / EAIK |",
+        "|---|---|---|---|---|---|",
+    ]
+
+    def fmt(t: tuple[float, float, float]) -> str:
+        return f"{t[0]:.2f} ({t[1]:.2f} to {t[2]:.2f})"
+
+    for row in rows:
+        lines.append(
+            f"| {row['robot']} | {fmt(row['C call'])} | {fmt(row['Python face'])} | "
+            f"{fmt(row['EAIK'])} | {row['C call ratio']:.2f}x | {row['Python face ratio']:.2f}x |"
+        )
+    lines += [
+        "",
+        "Median (p10 to p90) over the repeats; the ratio columns are medians of the per-repeat "
+        "ratios (both measured in the same repeat).",
+    ]
+    return "\n".join(lines) + "\n"
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("--repeats", type=int, default=61)
+    parser.add_argument("--seed", type=int, default=0)
+    parser.add_argument("--output", type=Path, default=HERE / "onepose.md")
+    args = parser.parse_args(argv)
+    rng = np.random.default_rng(args.seed)
+    robots = [catalog.load("gsk-rb20"), catalog.load("ur5"), *family_arms()]
+    rows = []
+    for robot in robots:
+        print(f"[{robot.name}] ...", flush=True)
+        row = bench(robot, args.repeats, rng)
+        if row is None:
+            print("EAIK is not installed (pip install '.[bench]')")
+            return 1
+        rows.append(row)
+    publish(render(rows, machine_info(), args.repeats), args.output)
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
