@@ -4,8 +4,9 @@
 and it aborts the process when two threads launch parallel kernels at once. screwik serialises
 its parallel launches there (:mod:`screwik._parallel`). The script runs in a subprocess, since
 the threading layer is chosen once per process (NUMBA_THREADING_LAYER=workqueue): 4 threads
-each run batched ``ik`` (closed form and the refined path of a calibrated arm), ``fk`` and
-``jacobian``, and every result must equal the same call made alone, before the threads.
+each run batched ``ik`` (closed form and the refined path of a calibrated arm), ``fk``,
+``jacobian`` and one-pose ``ik`` (whose C call releases the GIL during the kernel, with and
+without a seed), and every result must equal the same call made alone, before the threads.
 
 On main before the fix (2391ec4), and on 5da21c4 (without the calibrated arm, which that commit
 could not solve), the subprocess died of SIGABRT (return code -6): "Numba workqueue threading
@@ -38,6 +39,9 @@ SCRIPT = textwrap.dedent(
         lambda m: calibrated.ik(calibrated.fk(q[m, :600])).q,
         lambda m: robot.fk(q[m]),
         lambda m: robot.jacobian(q[m]),
+        # one pose at a time: the C call lets other threads run during the kernel
+        lambda m: np.stack([robot.ik(T).q for T in robot.fk(q[m, :300])]),
+        lambda m: np.stack([robot.ik(T, q[m, i]).q for i, T in enumerate(robot.fk(q[m, :300]))]),
     ]
     expected = [[job(m) for job in jobs] for m in range(4)]
     assert numba.threading_layer() == "workqueue", numba.threading_layer()

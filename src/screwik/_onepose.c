@@ -5,7 +5,8 @@
  * `np.empty` parses its arguments, and the result object is built attribute by attribute. This
  * module crosses it once: `solve(address, params, T, K, seed)` checks T, allocates q (K, 6) and
  * the flags (N_FLAGS, K), writes the seed into q's first row, calls the kernel's C entry (a
- * numba `cfunc` at `address`, see screwik/solvers/_base.py) and returns the IKSolutions.
+ * numba `cfunc` at `address`, see screwik/solvers/_base.py) with the GIL released, and returns
+ * the IKSolutions.
  *
  * It answers only the case it is made for and returns NotImplemented for every other input, which
  * the Python face then handles as before (conversion, checks, batches, their error messages):
@@ -151,8 +152,15 @@ solve(PyObject *self, PyObject *const *args, Py_ssize_t nargs)
     else {
         memcpy(q_data, seed, 6 * sizeof(double));
     }
-    double error = kernel((const double *)PyArray_DATA(params), PyArray_SIZE(params), pose,
-                          q_data, (npy_bool *)PyArray_DATA((PyArrayObject *)flags));
+    const double *params_data = (const double *)PyArray_DATA(params);
+    npy_intp n_params = PyArray_SIZE(params);
+    npy_bool *flags_data = (npy_bool *)PyArray_DATA((PyArrayObject *)flags);
+    double error;
+    /* The kernel touches no Python object (its inputs are copied or owned here, params is held by
+     * the caller): other threads run meanwhile, as numba's entry of a nogil kernel lets them. */
+    Py_BEGIN_ALLOW_THREADS
+    error = kernel(params_data, n_params, pose, q_data, flags_data);
+    Py_END_ALLOW_THREADS
 
     PyObject *result = NULL, *deviation = NULL;
     if (!(error >= 0.0)) {
