@@ -293,4 +293,9 @@ def test_kernels_compile_once() -> None:
     T = robot.fk(np.zeros((3, 6)))
     for poses in (T[0], np.asfortranarray(T[0]), T, np.asfortranarray(T)):
         solver.solve(poses, np.zeros(6))
-    assert len(tp._solve_one.signatures) == 1 and len(tp._solve_many.signatures) == 1
+    # The one-pose kernel: compiled once for its C face (T C-contiguous), or loaded with it from
+    # the cache (0); the Python face's entry (T of layout "A") was never needed.
+    assert len([s for s in tp._solve_one.signatures if s[1].layout == "C"]) <= 1
+    assert solver._one_direct is None
+    assert len(tp._solve_serial.signatures) == 1  # batches of 3: the serial kernel
+    assert len(tp._solve_many.signatures) <= 1

@@ -45,7 +45,7 @@ from __future__ import annotations
 
 from collections.abc import Callable
 from functools import cache
-from typing import Any, Protocol
+from typing import Any, NamedTuple, Protocol
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -54,7 +54,15 @@ from .._parallel import launch
 from .._target import STATUS_MESSAGES
 from ..solutions import N_FLAGS, IKSolutions
 
-__all__ = ["PARALLEL_MIN", "KernelSolver", "Solver", "as_pose_array", "c_entry", "check_seed"]
+__all__ = [
+    "PARALLEL_MIN",
+    "KernelSolver",
+    "Kernels",
+    "Solver",
+    "as_pose_array",
+    "c_entry",
+    "check_seed",
+]
 
 try:
     from .. import _onepose
@@ -191,43 +199,44 @@ def c_entry(one_c: Callable[..., float]) -> Any:
     return cfunc(c_signature(), cache=True)(one_c)
 
 
+class Kernels(NamedTuple):
+    """A family's compiled kernels, in the calling convention of the module docstring."""
+
+    one: Callable[..., float]
+    """The one-pose kernel."""
+    many: Callable[..., None]
+    """The parallel batch kernel."""
+    serial: Callable[..., None] | None = None
+    """The serial batch kernel; ``many`` serves every batch when None."""
+    one_c: Callable[..., float] | None = None
+    """The Python function of the C face of ``one``, compiled on first use (None: no C face)."""
+
+
 class KernelSolver:
-    """A solver whose work is done by a pair of compiled kernels (see the module docstring).
+    """A solver whose work is done by a family's compiled kernels (see the module docstring).
 
     Parameters
     ----------
     params : ndarray
         The packed parameter vector of the kernels (made read-only here).
-    one, many : callable
-        The compiled one-pose and batch kernels.
+    kernels : Kernels
+        The family's kernels.
     n_solutions : int
         K, the number of slots the kernels fill.
-    serial : callable, optional
-        The serial batch kernel; ``many`` serves every batch when omitted.
-    one_c : callable, optional
-        The Python function of the C face of ``one`` (module docstring), compiled on first use.
     """
 
-    def __init__(
-        self,
-        params: NDArray[np.float64],
-        one: Callable[..., int],
-        many: Callable[..., None],
-        n_solutions: int,
-        serial: Callable[..., None] | None = None,
-        one_c: Callable[..., float] | None = None,
-    ) -> None:
+    def __init__(self, params: NDArray[np.float64], kernels: Kernels, n_solutions: int) -> None:
         params = np.array(params, dtype=np.float64, order="C")
         params.setflags(write=False)
         self._params = params
-        self._one = one
-        self._many = many
-        self._serial = many if serial is None else serial
+        self._one = kernels.one
+        self._many = kernels.many
+        self._serial = kernels.many if kernels.serial is None else kernels.serial
         self.n_solutions = n_solutions
         self._q_shape = (n_solutions, 6)
         self._flags_shape = (N_FLAGS, n_solutions)
         self._one_direct: Callable[..., float] | None = None
-        self._one_c = one_c
+        self._one_c = kernels.one_c
         # The C face's address, found on the first call (0: no C face, or no extension).
         self._one_address: int | None = None
 

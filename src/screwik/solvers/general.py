@@ -77,7 +77,7 @@ from ..tolerances import (
     ROOT_CIRCLE_RTOL,
 )
 from . import _elimination as el
-from ._base import KernelSolver
+from ._base import Kernels, KernelSolver
 from ._roots import MAX_DEGREE, aberth, local_roots, trig_to_poly
 from ._slots import c_arrays, field_offsets, pack_fields
 
@@ -928,6 +928,8 @@ def _solve_many(
         task.result()
 
 
+KERNELS = Kernels(_solve_one, _solve_many, _solve_serial, _solve_one_c)
+
 # --------------------------------------------------------------------------------------------
 # The Python face.
 # --------------------------------------------------------------------------------------------
@@ -1110,11 +1112,4 @@ class GeneralSolver(KernelSolver):
         self.robot = robot
         self.arrangements = arrangements
         self.probe_recall = score
-        super().__init__(
-            _pack(robot, arrangements),
-            _solve_one,
-            _solve_many,
-            N_SOLUTIONS,
-            _solve_serial,
-            _solve_one_c,
-        )
+        super().__init__(_pack(robot, arrangements), KERNELS, N_SOLUTIONS)

@@ -59,7 +59,7 @@ from ..subproblems import (
     sp5_kernel,
 )
 from ..tolerances import NEAR_FAMILY_RTOL, SINGULAR_RTOL, SOLVE_RTOL
-from ._base import KernelSolver
+from ._base import Kernels, KernelSolver
 from ._slots import (
     c_arrays,
     clear_slots,
@@ -452,16 +452,12 @@ def _solve_serial(P, T, seed, q, flags, deviation, status):
         _solve_block(P, T, seed, q, flags, deviation, status, start, min(start + _CHUNK, n))
 
 
+KERNELS = Kernels(_solve_one, _solve_many, _solve_serial, _solve_one_c)
+
+
 class SphericalWristSolver(KernelSolver):
     """All 8 solutions of a robot of the spherical-wrist family; ``solve(T, seed)``."""
 
     def __init__(self, robot: Robot) -> None:
         self.geometry = SphericalWristGeometry.from_robot(robot)
-        super().__init__(
-            self.geometry.pack(),
-            _solve_one,
-            _solve_many,
-            N_SOLUTIONS,
-            serial=_solve_serial,
-            one_c=_solve_one_c,
-        )
+        super().__init__(self.geometry.pack(), KERNELS, N_SOLUTIONS)

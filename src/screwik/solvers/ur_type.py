@@ -94,7 +94,7 @@ from .._target import OK, read_target
 from ..families import Family, common_point, require
 from ..subproblems import sp1_kernel, sp2_kernel, sp3_kernel, sp4_kernel
 from ..tolerances import SINGULAR_RTOL, SOLVE_RTOL
-from ._base import KernelSolver
+from ._base import Kernels, KernelSolver
 from ._slots import (
     c_arrays,
     clear_slots,
@@ -403,6 +403,8 @@ def _solve_serial(P, T, seed, q, flags, deviation, status):
         _solve_block(P, T, seed, q, flags, deviation, status, start, min(start + _CHUNK, n))
 
 
+KERNELS = Kernels(_solve_one, _solve_many, _solve_serial, _solve_one_c)
+
 # --------------------------------------------------------------------------------------------
 # The Python face.
 # --------------------------------------------------------------------------------------------
@@ -413,11 +415,4 @@ class URTypeSolver(KernelSolver):
 
     def __init__(self, robot: Robot) -> None:
         self.geometry = URTypeGeometry.from_robot(robot)
-        super().__init__(
-            self.geometry.pack(),
-            _solve_one,
-            _solve_many,
-            N_SOLUTIONS,
-            serial=_solve_serial,
-            one_c=_solve_one_c,
-        )
+        super().__init__(self.geometry.pack(), KERNELS, N_SOLUTIONS)
