@@ -106,10 +106,21 @@ def test_constructed_real_roots_all_found(roots: list[float], lead: float, sign:
 def test_complex_pair_gives_no_root(
     real: list[float], centre: float, imag: float, lead: float
 ) -> None:
-    """A pair centre ± i·imag (imag ≥ 0.05) contributes no real root; the real ones are found."""
+    """A pair centre ± i·imag (imag ≥ 0.05) contributes no real root; the real ones are found.
+
+    Unless p comes within ROOT_TOUCH_RTOL of its evaluation scale near the pair, which is a double
+    root by definition (``test_touching_complex_pair``): it can, when real roots sit close beside
+    the pair (hypothesis found roots −8 and −9 with the pair −8.25 ± 0.0625i, where |p| / scale
+    is 9.5e-9). Such pairs are left out, with a margin of 100, measured on a grid of ±imag around
+    the centre (a real root there makes the minimum ~0 and leaves the case out too)."""
     r = np.sort(np.array(real))
     assume(r.size < 2 or np.diff(r).min() >= 1e-3)
     coefficients = lead * np.polymul(np.poly(r), [1.0, -2.0 * centre, centre**2 + imag**2])
+    near = centre + imag * np.linspace(-1.0, 1.0, 201)
+    scale = np.polyval(np.abs(coefficients), np.abs(near))  # 0 only where p has a root at 0
+    value = np.abs(np.polyval(coefficients, near))
+    relative = np.divide(value, scale, out=np.zeros_like(value), where=scale > 0.0)
+    assume(relative.min() > 100.0 * ROOT_TOUCH_RTOL)
     got = found(coefficients)
     assert got.size == r.size, (got, r)
     for g, want in zip(got, r, strict=True):
@@ -183,6 +194,21 @@ def test_near_double_roots_both_found(gap: float) -> None:
         assert abs(got[2] - 1.0 - gap) <= simple_root_bound(coefficients, 1.0 + gap)
     for g in got[1:3]:
         assert abs(np.polyval(coefficients, g)) <= ROOT_SLACK * EPS * scale
+
+
+def test_pair_between_close_real_roots_touches() -> None:
+    """The case hypothesis found (CI, 2026-12-19): roots −8, −9 and the pair −8.25 ± 0.0625i.
+    Between the real roots p stays 9.5e-9 of its scale from zero (computed here), within
+    ROOT_TOUCH_RTOL: a double root by the documented rule, reported twice; with touch_rtol = 0,
+    only the real roots."""
+    coefficients = np.polymul(np.poly([-9.0, -8.0]), [1.0, 16.5, 8.25**2 + 0.0625**2])
+    near = np.linspace(-8.3, -8.2, 1001)
+    relative = np.abs(np.polyval(coefficients, near)) / evaluation_scale(coefficients, 8.25)
+    assert relative.min() < ROOT_TOUCH_RTOL
+    got = found(coefficients)
+    assert got.size == 4 and got[1] == got[2] and -8.3 < got[1] < -8.2, got
+    strict = real_roots(coefficients, touch_rtol=0.0)
+    np.testing.assert_array_equal(strict.roots[: int(strict.count)], [-9.0, -8.0])
 
 
 @pytest.mark.parametrize("imag", [1e-3, 1e-4, 1e-5, 1e-6, 1e-7])
