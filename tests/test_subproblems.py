@@ -23,7 +23,7 @@ import math
 
 import numpy as np
 import pytest
-from hypothesis import assume, given
+from hypothesis import assume, example, given
 from hypothesis import strategies as st
 
 from reference import BATCH_SHAPES
@@ -331,6 +331,15 @@ LOCAL2 = np.linspace(-1e-3, 1e-3, 201)
     phi=angles,
     p_length=st.floats(0.1, 10.0),
 )
+@example(  # found by hypothesis (2026-12-19): q̂ on axis 1 to 1e-12, θ1 free
+    k1=np.array([1.0, 0.0, 0.0]),
+    k2=np.array([math.cos(1.0), math.sin(1.0), 0.0]),
+    q=np.array([1.0, 1e-12, 0.0]),
+    alpha_pick=1.0,
+    upper=False,
+    phi=0.0,
+    p_length=1.0,
+)
 def test_sp2_least_squares_is_true_minimiser(
     k1: np.ndarray,
     k2: np.ndarray,
@@ -373,8 +382,16 @@ def test_sp2_least_squares_is_true_minimiser(
     cos_max = float(np.max(b @ a.T))
     r_global = math.sqrt(max(0.0, 2.0 - 2.0 * cos_max))  # ‖a − b‖² = 2 − 2 aᵀb (unit vectors)
     r_local = float(residual(t1 + LOCAL2, t2 + LOCAL2).min())
-    assert r_lib <= r_global + 1e-12, (r_lib, r_global)
-    assert r_lib <= r_local + 1e-12, (r_lib, r_local)
+    slack = 1e-12
+    if s.infinite:
+        # q̂ on axis 1 (or p̂ on axis 2) to the library's tolerance: that angle is free and taken
+        # as 0, which moves its point on a circle of radius ‖q̂⊥k1‖ (‖p̂⊥k2‖) and the residual by
+        # at most the circle's diameter. Hypothesis found q̂⊥k1 = 1e-12: 2e-12 above the grid.
+        off_axis = min(np.linalg.norm(reject(q_hat, k1)), np.linalg.norm(reject(p_hat, k2)))
+        assert off_axis <= 1e-9, off_axis  # flagged only that close to an axis
+        slack += 2.0 * off_axis
+    assert r_lib <= r_global + slack, (r_lib, r_global)
+    assert r_lib <= r_local + slack, (r_lib, r_local)
 
 
 # ---------------------------------------------------------------------------------------------
