@@ -159,6 +159,9 @@ def test_every_seed_form(seed: object) -> None:
         (np.array([0.0, 0.0, np.nan, 0.0, 0.0, 0.0]), "seed contains NaN"),
         (np.zeros(5), "seed must have shape"),
         (np.zeros((2, 6)), "seed must have shape"),
+        (np.zeros((2, 3)), "seed must have shape"),  # 6 numbers, but not a seed's shape
+        (np.zeros((3, 2)), "seed must have shape"),
+        (np.zeros((6, 1)), "seed must have shape"),
     ],
 )
 def test_bad_seeds_get_the_python_message(seed: np.ndarray, message: str) -> None:

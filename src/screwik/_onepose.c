@@ -11,8 +11,8 @@
  * It answers only the case it is made for and returns NotImplemented for every other input, which
  * the Python face then handles as before (conversion, checks, batches, their error messages):
  *   T     exactly an ndarray, float64 in native byte order, shape (4, 4), any strides;
- *   seed  None, or exactly an ndarray, float64 in native byte order, C-contiguous, 6 elements,
- *         all finite.
+ *   seed  None, or exactly an ndarray, float64 in native byte order, C-contiguous, of the shapes
+ *         the Python face takes for one pose (last axis 6, 6 elements), all finite.
  * The kernel's calling convention is that of the compiled solvers:
  *   double one(const double *params, intp n_params, const double *T, double *q, npy_bool *flags)
  * with T C-contiguous (4, 4), q (K, 6) holding the seed in its first row on entry, flags
@@ -91,7 +91,11 @@ solve(PyObject *self, PyObject *const *args, Py_ssize_t nargs)
             Py_RETURN_NOTIMPLEMENTED;
         }
         PyArrayObject *s = (PyArrayObject *)seed_obj;
-        if (PyArray_SIZE(s) != 6 || !PyArray_IS_C_CONTIGUOUS(s) || !PyArray_ISALIGNED(s)) {
+        /* The shapes check_seed takes for one pose: the last axis 6 and 6 numbers in all, (6,),
+         * (1, 6), ...; any other shape ((2, 3), (6, 1)) goes to the Python face, which refuses it. */
+        int ndim = PyArray_NDIM(s);
+        if (ndim < 1 || PyArray_DIM(s, ndim - 1) != 6 || PyArray_SIZE(s) != 6
+            || !PyArray_IS_C_CONTIGUOUS(s) || !PyArray_ISALIGNED(s)) {
             Py_RETURN_NOTIMPLEMENTED;
         }
         seed = (const double *)PyArray_DATA(s);
