@@ -1,21 +1,62 @@
-"""The one C extension, screwik._onepose (see src/screwik/_onepose.c); the rest of the build is
-declared in pyproject.toml.
+"""The compiled core, screwik._onepose: every C kernel (src/screwik/_core/*.c) and its Python
+binding (src/screwik/_onepose.c). The rest of the build is declared in pyproject.toml.
 
-The extension is optional: where it cannot be compiled (no C compiler), the install goes on
-without it and a one-pose ``robot.ik(T)`` takes the Python face (about 0.5 µs slower; the
-results are the same, bit for bit).
+The core is compiled at install with the machine's C compiler (C11, in seconds): there is no
+just-in-time compilation at run time. A machine without a C compiler installs from a wheel
+(built per platform, see the README's design notes); from source it cannot install.
+
+``src/screwik/_core/tolerances.h`` is written here from ``screwik/tolerances.py``, the one place
+tolerances live, so that the C kernels and Python read the same numbers.
 """
+
+import ast
+from pathlib import Path
 
 import numpy
 from setuptools import Extension, setup
+
+HERE = Path(__file__).parent
+CORE = HERE / "src" / "screwik" / "_core"
+
+
+def write_tolerances_header() -> None:
+    """``_core/tolerances.h``: each ``NAME: Final[float] = value`` of tolerances.py as a macro."""
+    tree = ast.parse((HERE / "src" / "screwik" / "tolerances.py").read_text())
+    lines = [
+        "/* Written by setup.py from screwik/tolerances.py (the one place tolerances live). */",
+        "#ifndef SCREWIK_TOLERANCES_H",
+        "#define SCREWIK_TOLERANCES_H",
+    ]
+    for node in tree.body:
+        if isinstance(node, ast.AnnAssign) and isinstance(node.target, ast.Name):
+            value = ast.literal_eval(node.value)
+            lines.append(f"#define {node.target.id} {float(value)!r}")
+    lines.append("#endif")
+    text = "\n".join(lines) + "\n"
+    header = CORE / "tolerances.h"
+    if not header.exists() or header.read_text() != text:
+        header.write_text(text)
+
+
+write_tolerances_header()
 
 setup(
     ext_modules=[
         Extension(
             "screwik._onepose",
-            ["src/screwik/_onepose.c"],
-            include_dirs=[numpy.get_include()],
-            optional=True,
+            ["src/screwik/_onepose.c", *sorted(str(p.relative_to(HERE)) for p in CORE.glob("*.c"))],
+            include_dirs=[numpy.get_include(), str(CORE.relative_to(HERE))],
+            depends=sorted(str(p.relative_to(HERE)) for p in CORE.glob("*.h")),
+            # -ffp-contract=off: no fused multiply-adds, so results do not depend on the CPU the
+            # wheel runs on; -fno-math-errno: sqrt inlined (no kernel reads errno).
+            extra_compile_args=[
+                "-std=c11",
+                "-O3",
+                "-ffp-contract=off",
+                "-fno-math-errno",
+                "-pthread",
+            ],
+            extra_link_args=["-pthread"],
         )
     ]
 )

@@ -28,6 +28,12 @@
 #include <numpy/arrayobject.h>
 #include <string.h>
 #include <math.h>
+#include <stdatomic.h>
+#include <pthread.h>
+
+#include "kernels.h"
+
+enum { N_FLAGS_MAX = 8 };
 
 typedef double (*one_pose_fn)(const double *, npy_intp, const double *, double *, npy_bool *);
 
@@ -200,11 +206,231 @@ done:
     return result;
 }
 
+
+/* solve_many(address, params, T, seed, q, flags, deviation, status, n_threads): the one batch
+ * driver of every family. T (n, 4, 4), seed (n, 6) or (1, 6), q (n, K, 6), flags (N_FLAGS, n, K),
+ * deviation (n,) float64 and status (n,) int8, all C-contiguous, the outputs writable (checked
+ * here). Each pose is solved by the one-pose kernel at address, on n_threads threads (the calling
+ * one among them) with the GIL released; a pose is a unit of work taken in chunks from a shared
+ * counter, so that poses of uneven cost (the general solver's) spread over the threads. A refused
+ * pose gets its status, NaN angles, no flags and deviation 0. */
+
+enum { CHUNK = 64, MAX_K = 64 };
+
+typedef struct {
+    one_pose_fn kernel;
+    const double *params;
+    npy_intp n_params, n, K, seed_stride;
+    const double *T, *seed;
+    double *q, *deviation;
+    npy_bool *flags;
+    npy_int8 *status;
+    atomic_long next;
+} batch_job;
+
+static void
+solve_range(batch_job *job, npy_intp start, npy_intp stop)
+{
+    npy_intp K = job->K, n = job->n;
+    npy_bool local[N_FLAGS_MAX * MAX_K];
+    for (npy_intp m = start; m < stop; m++) {
+        double *q = job->q + m * K * 6;
+        memcpy(q, job->seed + m * job->seed_stride * 6, 6 * sizeof(double));
+        double error = job->kernel(job->params, job->n_params, job->T + 16 * m, q, local);
+        if (error >= 0.0) {
+            job->status[m] = 0;
+            job->deviation[m] = error;
+            for (npy_intp f = 0; f < n_flags; f++) {
+                memcpy(job->flags + (f * n + m) * K, local + f * K, K * sizeof(npy_bool));
+            }
+        }
+        else {
+            double code = -error;
+            job->status[m] = (code >= 1.0 && code < 127.0) ? (npy_int8)code : (npy_int8)127;
+            job->deviation[m] = 0.0;
+            for (npy_intp i = 0; i < K * 6; i++) {
+                q[i] = NAN;
+            }
+            for (npy_intp f = 0; f < n_flags; f++) {
+                memset(job->flags + (f * n + m) * K, 0, K * sizeof(npy_bool));
+            }
+        }
+    }
+}
+
+static void *
+batch_worker(void *arg)
+{
+    batch_job *job = (batch_job *)arg;
+    for (;;) {
+        npy_intp start = (npy_intp)atomic_fetch_add(&job->next, CHUNK);
+        if (start >= job->n) {
+            return NULL;
+        }
+        solve_range(job, start, start + CHUNK < job->n ? start + CHUNK : job->n);
+    }
+}
+
+static int
+check_array(PyObject *obj, const char *name, int type, int ndim, const npy_intp *shape,
+            int writable)
+{
+    if (!PyArray_CheckExact(obj)) {
+        PyErr_Format(PyExc_TypeError, "%s must be an ndarray", name);
+        return -1;
+    }
+    PyArrayObject *a = (PyArrayObject *)obj;
+    if (PyArray_TYPE(a) != type || !PyArray_ISNOTSWAPPED(a) || !PyArray_IS_C_CONTIGUOUS(a)
+        || !PyArray_ISALIGNED(a) || (writable && !PyArray_ISWRITEABLE(a))) {
+        PyErr_Format(PyExc_TypeError, "%s must be a C-contiguous%s array of its dtype", name,
+                     writable ? ", writable" : "");
+        return -1;
+    }
+    if (PyArray_NDIM(a) != ndim) {
+        PyErr_Format(PyExc_ValueError, "%s must have %d dimensions", name, ndim);
+        return -1;
+    }
+    for (int i = 0; i < ndim; i++) {
+        if (shape[i] >= 0 && PyArray_DIM(a, i) != shape[i]) {
+            PyErr_Format(PyExc_ValueError, "%s has the wrong shape", name);
+            return -1;
+        }
+    }
+    return 0;
+}
+
+static PyObject *
+solve_many(PyObject *self, PyObject *const *args, Py_ssize_t nargs)
+{
+    if (nargs != 9) {
+        PyErr_SetString(PyExc_TypeError, "solve_many(address, params, T, seed, q, flags, "
+                                         "deviation, status, n_threads) takes 9 arguments");
+        return NULL;
+    }
+    if (result_type == NULL) {
+        PyErr_SetString(PyExc_RuntimeError, "screwik._onepose is not configured");
+        return NULL;
+    }
+    one_pose_fn kernel = (one_pose_fn)PyLong_AsVoidPtr(args[0]);
+    if (kernel == NULL) {
+        if (!PyErr_Occurred()) {
+            PyErr_SetString(PyExc_ValueError, "the kernel address is null");
+        }
+        return NULL;
+    }
+    npy_intp any1[1] = {-1};
+    if (check_array(args[1], "params", NPY_DOUBLE, 1, any1, 0) < 0) {
+        return NULL;
+    }
+    npy_intp T_shape[3] = {-1, 4, 4};
+    if (check_array(args[2], "T", NPY_DOUBLE, 3, T_shape, 0) < 0) {
+        return NULL;
+    }
+    npy_intp n = PyArray_DIM((PyArrayObject *)args[2], 0);
+    npy_intp seed_shape[2] = {-1, 6};
+    if (check_array(args[3], "seed", NPY_DOUBLE, 2, seed_shape, 0) < 0) {
+        return NULL;
+    }
+    npy_intp n_seed = PyArray_DIM((PyArrayObject *)args[3], 0);
+    if (n_seed != 1 && n_seed != n) {
+        PyErr_SetString(PyExc_ValueError, "seed must have one row or one row per pose");
+        return NULL;
+    }
+    if (!PyArray_CheckExact(args[4]) || PyArray_NDIM((PyArrayObject *)args[4]) != 3) {
+        PyErr_SetString(PyExc_ValueError, "q must be an ndarray (n, K, 6)");
+        return NULL;
+    }
+    npy_intp K = PyArray_DIM((PyArrayObject *)args[4], 1);
+    if (K <= 0 || K > MAX_K || n_flags > N_FLAGS_MAX) {
+        PyErr_SetString(PyExc_ValueError, "K must be between 1 and 64");
+        return NULL;
+    }
+    npy_intp q_shape[3] = {n, K, 6}, flags_shape[3] = {n_flags, n, K}, vec_shape[1] = {n};
+    if (check_array(args[4], "q", NPY_DOUBLE, 3, q_shape, 1) < 0
+        || check_array(args[5], "flags", NPY_BOOL, 3, flags_shape, 1) < 0
+        || check_array(args[6], "deviation", NPY_DOUBLE, 1, vec_shape, 1) < 0
+        || check_array(args[7], "status", NPY_INT8, 1, vec_shape, 1) < 0) {
+        return NULL;
+    }
+    Py_ssize_t n_threads = PyLong_AsSsize_t(args[8]);
+    if (n_threads < 1) {
+        if (!PyErr_Occurred()) {
+            PyErr_SetString(PyExc_ValueError, "n_threads must be at least 1");
+        }
+        return NULL;
+    }
+    batch_job job;
+    job.kernel = kernel;
+    job.params = (const double *)PyArray_DATA((PyArrayObject *)args[1]);
+    job.n_params = PyArray_SIZE((PyArrayObject *)args[1]);
+    job.n = n;
+    job.K = K;
+    job.seed_stride = n_seed > 1 ? 1 : 0;
+    job.T = (const double *)PyArray_DATA((PyArrayObject *)args[2]);
+    job.seed = (const double *)PyArray_DATA((PyArrayObject *)args[3]);
+    job.q = (double *)PyArray_DATA((PyArrayObject *)args[4]);
+    job.flags = (npy_bool *)PyArray_DATA((PyArrayObject *)args[5]);
+    job.deviation = (double *)PyArray_DATA((PyArrayObject *)args[6]);
+    job.status = (npy_int8 *)PyArray_DATA((PyArrayObject *)args[7]);
+    atomic_init(&job.next, 0);
+    npy_intp useful = (n + CHUNK - 1) / CHUNK;
+    if (n_threads > useful) {
+        n_threads = useful > 0 ? useful : 1;
+    }
+    int failed = 0;
+    Py_BEGIN_ALLOW_THREADS
+    pthread_t threads[256];
+    Py_ssize_t started = 0;
+    if (n_threads > 256) {
+        n_threads = 256;
+    }
+    for (Py_ssize_t i = 1; i < n_threads; i++) {
+        if (pthread_create(&threads[started], NULL, batch_worker, &job) != 0) {
+            break; /* fewer threads: the work is shared by those there are */
+        }
+        started++;
+    }
+    batch_worker(&job);
+    for (Py_ssize_t i = 0; i < started; i++) {
+        if (pthread_join(threads[i], NULL) != 0) {
+            failed = 1;
+        }
+    }
+    Py_END_ALLOW_THREADS
+    if (failed) {
+        PyErr_SetString(PyExc_RuntimeError, "a batch thread could not be joined");
+        return NULL;
+    }
+    Py_RETURN_NONE;
+}
+
+/* kernels: {name: (address, K)} of every compiled family kernel (kernels.c). */
+static PyObject *
+kernel_table(void)
+{
+    PyObject *table = PyDict_New();
+    if (table == NULL) {
+        return NULL;
+    }
+    for (const kernel_entry *e = SCREWIK_KERNELS; e->name != NULL; e++) {
+        PyObject *entry = Py_BuildValue("(Ni)", PyLong_FromVoidPtr((void *)e->one), e->K);
+        if (entry == NULL || PyDict_SetItemString(table, e->name, entry) < 0) {
+            Py_XDECREF(entry);
+            Py_DECREF(table);
+            return NULL;
+        }
+        Py_DECREF(entry);
+    }
+    return table;
+}
+
 static PyMethodDef methods[] = {
     {"configure", configure, METH_VARARGS,
      "configure(cls, n_flags, messages): the result class, flag rows and refusal messages."},
     {"solve", (PyCFunction)(void (*)(void))solve, METH_FASTCALL,
      "solve(address, params, T, K, seed) -> IKSolutions, or NotImplemented for another input."},
+    {"solve_many", (PyCFunction)(void (*)(void))solve_many, METH_FASTCALL,
+     "solve_many(address, params, T, seed, q, flags, deviation, status, n_threads): a batch."},
     {NULL, NULL, 0, NULL},
 };
 
@@ -224,5 +450,15 @@ PyInit__onepose(void)
     if (name_q == NULL || name_flags == NULL || name_deviation == NULL) {
         return NULL;
     }
-    return PyModule_Create(&module);
+    PyObject *m = PyModule_Create(&module);
+    if (m == NULL) {
+        return NULL;
+    }
+    PyObject *table = kernel_table();
+    if (table == NULL || PyModule_AddObject(m, "kernels", table) < 0) {
+        Py_XDECREF(table);
+        Py_DECREF(m);
+        return NULL;
+    }
+    return m;
 }

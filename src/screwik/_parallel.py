@@ -18,13 +18,43 @@ run at the same time as screwik's.
 
 from __future__ import annotations
 
+import os
 import threading
 from collections.abc import Callable
 from typing import Any
 
-import numba
+__all__ = ["THREAD_SAFE_LAYERS", "launch", "num_threads", "set_num_threads"]
 
-__all__ = ["THREAD_SAFE_LAYERS", "launch"]
+_threads: int | None = None
+
+
+def num_threads() -> int:
+    """How many threads screwik's compiled batches use: :func:`set_num_threads`'s value, else
+    ``SCREWIK_NUM_THREADS``, else the cores this process may run on."""
+    if _threads is not None:
+        return _threads
+    env = os.environ.get("SCREWIK_NUM_THREADS")
+    if env:
+        try:
+            value = int(env)
+        except ValueError:
+            raise ValueError(f"SCREWIK_NUM_THREADS must be a whole number, got {env!r}") from None
+        if value >= 1:
+            return value
+        raise ValueError(f"SCREWIK_NUM_THREADS must be at least 1, got {value}")
+    try:
+        return len(os.sched_getaffinity(0))
+    except AttributeError:  # not on Linux
+        return os.cpu_count() or 1
+
+
+def set_num_threads(n: int | None) -> None:
+    """Use ``n`` threads for compiled batches (None: back to the default of :func:`num_threads`)."""
+    global _threads
+    if n is not None and (not isinstance(n, int) or n < 1):
+        raise ValueError(f"the number of threads must be a whole number >= 1, got {n!r}")
+    _threads = n
+
 
 #: numba threading layers that parallel kernels may enter from several threads at once.
 THREAD_SAFE_LAYERS = frozenset({"tbb", "omp"})
@@ -33,6 +63,8 @@ _LAUNCH_LOCK = threading.Lock()
 
 
 def _layer_is_thread_safe() -> bool:
+    import numba
+
     try:
         return numba.threading_layer() in THREAD_SAFE_LAYERS
     except ValueError:  # no parallel kernel has run yet: the layer is not chosen

@@ -50,7 +50,7 @@ from typing import Any, NamedTuple, Protocol
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from .._parallel import launch
+from .._parallel import launch, num_threads
 from .._target import STATUS_MESSAGES
 from ..solutions import N_FLAGS, IKSolutions
 
@@ -62,6 +62,7 @@ __all__ = [
     "as_pose_array",
     "c_entry",
     "check_seed",
+    "core_kernel",
 ]
 
 try:
@@ -212,6 +213,18 @@ class Kernels(NamedTuple):
     """The Python function of the C face of ``one``, compiled on first use (None: no C face)."""
 
 
+def core_kernel(name: str) -> int:
+    """The address of the compiled family kernel ``name`` (``src/screwik/_core/kernels.c``), in
+    the calling convention of ``one_c`` above."""
+    if _onepose is None:
+        raise ImportError(
+            "screwik's compiled core (screwik._onepose) is not built: reinstall screwik with a "
+            "C compiler, or from a wheel"
+        )
+    address: int = _onepose.kernels[name][0]
+    return address
+
+
 class KernelSolver:
     """A solver whose work is done by a family's compiled kernels (see the module docstring).
 
@@ -219,26 +232,34 @@ class KernelSolver:
     ----------
     params : ndarray
         The packed parameter vector of the kernels (made read-only here).
-    kernels : Kernels
-        The family's kernels.
+    kernels : Kernels or str
+        The family's numba kernels, or the name of its compiled kernel in screwik's C core
+        (:func:`core_kernel`), which serves one pose and batches alike.
     n_solutions : int
         K, the number of slots the kernels fill.
     """
 
-    def __init__(self, params: NDArray[np.float64], kernels: Kernels, n_solutions: int) -> None:
+    def __init__(
+        self, params: NDArray[np.float64], kernels: Kernels | str, n_solutions: int
+    ) -> None:
         params = np.array(params, dtype=np.float64, order="C")
         params.setflags(write=False)
         self._params = params
-        self._one = kernels.one
-        self._many = kernels.many
-        self._serial = kernels.many if kernels.serial is None else kernels.serial
         self.n_solutions = n_solutions
         self._q_shape = (n_solutions, 6)
         self._flags_shape = (N_FLAGS, n_solutions)
-        self._one_direct: Callable[..., float] | None = None
-        self._one_c = kernels.one_c
         # The C face's address, found on the first call (0: no C face, or no extension).
         self._one_address: int | None = None
+        # The compiled core's kernel: its address serves every call (no numba).
+        self._core_address: int | None = None
+        if isinstance(kernels, str):
+            self._core_address = self._one_address = core_kernel(kernels)
+            return
+        self._one = kernels.one
+        self._many = kernels.many
+        self._serial = kernels.many if kernels.serial is None else kernels.serial
+        self._one_direct: Callable[..., float] | None = None
+        self._one_c = kernels.one_c
 
     def solve(self, T: ArrayLike, seed: ArrayLike | None = None) -> IKSolutions:
         """All solutions of the poses T (..., 4, 4); see :meth:`screwik.Robot.ik`."""
@@ -300,7 +321,13 @@ class KernelSolver:
         flags = np.empty((N_FLAGS, n, K), dtype=np.bool_)
         deviation = np.empty(n)
         status = np.empty(n, dtype=np.int8)
-        if n >= PARALLEL_MIN:
+        if self._core_address is not None:
+            threads = num_threads() if n >= PARALLEL_MIN else 1
+            _onepose.solve_many(
+                self._core_address, self._params, flat, seed_flat, q, flags, deviation, status,
+                threads,
+            )  # fmt: skip
+        elif n >= PARALLEL_MIN:
             launch(self._many, self._params, flat, seed_flat, q, flags, deviation, status)
         else:
             self._serial(self._params, flat, seed_flat, q, flags, deviation, status)
