@@ -22,10 +22,8 @@
  * configure(cls, n_flags, messages) is called once by screwik.solvers._base: the result class
  * (its slots q, _flags, _deviation are set here), the number of flag rows and the messages.
  */
-#define PY_SSIZE_T_CLEAN
-#include <Python.h>
-#define NPY_NO_DEPRECATED_API NPY_1_7_API_VERSION
-#include <numpy/arrayobject.h>
+#define SCREWIK_IMPORTS_ARRAY
+#include "pyarrays.h"
 #include <string.h>
 #include <math.h>
 #include <stdatomic.h>
@@ -271,8 +269,8 @@ batch_worker(void *arg)
     }
 }
 
-static int
-check_array(PyObject *obj, const char *name, int type, int ndim, const npy_intp *shape,
+int
+sk_check_array(PyObject *obj, const char *name, int type, int ndim, const npy_intp *shape,
             int writable)
 {
     if (!PyArray_CheckExact(obj)) {
@@ -319,16 +317,16 @@ solve_many(PyObject *self, PyObject *const *args, Py_ssize_t nargs)
         return NULL;
     }
     npy_intp any1[1] = {-1};
-    if (check_array(args[1], "params", NPY_DOUBLE, 1, any1, 0) < 0) {
+    if (sk_check_array(args[1], "params", NPY_DOUBLE, 1, any1, 0) < 0) {
         return NULL;
     }
     npy_intp T_shape[3] = {-1, 4, 4};
-    if (check_array(args[2], "T", NPY_DOUBLE, 3, T_shape, 0) < 0) {
+    if (sk_check_array(args[2], "T", NPY_DOUBLE, 3, T_shape, 0) < 0) {
         return NULL;
     }
     npy_intp n = PyArray_DIM((PyArrayObject *)args[2], 0);
     npy_intp seed_shape[2] = {-1, 6};
-    if (check_array(args[3], "seed", NPY_DOUBLE, 2, seed_shape, 0) < 0) {
+    if (sk_check_array(args[3], "seed", NPY_DOUBLE, 2, seed_shape, 0) < 0) {
         return NULL;
     }
     npy_intp n_seed = PyArray_DIM((PyArrayObject *)args[3], 0);
@@ -346,10 +344,10 @@ solve_many(PyObject *self, PyObject *const *args, Py_ssize_t nargs)
         return NULL;
     }
     npy_intp q_shape[3] = {n, K, 6}, flags_shape[3] = {n_flags, n, K}, vec_shape[1] = {n};
-    if (check_array(args[4], "q", NPY_DOUBLE, 3, q_shape, 1) < 0
-        || check_array(args[5], "flags", NPY_BOOL, 3, flags_shape, 1) < 0
-        || check_array(args[6], "deviation", NPY_DOUBLE, 1, vec_shape, 1) < 0
-        || check_array(args[7], "status", NPY_INT8, 1, vec_shape, 1) < 0) {
+    if (sk_check_array(args[4], "q", NPY_DOUBLE, 3, q_shape, 1) < 0
+        || sk_check_array(args[5], "flags", NPY_BOOL, 3, flags_shape, 1) < 0
+        || sk_check_array(args[6], "deviation", NPY_DOUBLE, 1, vec_shape, 1) < 0
+        || sk_check_array(args[7], "status", NPY_INT8, 1, vec_shape, 1) < 0) {
         return NULL;
     }
     Py_ssize_t n_threads = PyLong_AsSsize_t(args[8]);
@@ -452,6 +450,10 @@ PyInit__onepose(void)
     }
     PyObject *m = PyModule_Create(&module);
     if (m == NULL) {
+        return NULL;
+    }
+    if (PyModule_AddFunctions(m, SK_SELECTION_METHODS) < 0) {
+        Py_DECREF(m);
         return NULL;
     }
     PyObject *table = kernel_table();

@@ -357,7 +357,7 @@ def _nearest(
     upper: NDArray[np.float64],
 ) -> tuple[NDArray[np.float64], NDArray[np.intp], NDArray[np.intp]]:
     """Run the selection kernel over a batch: chosen q (..., 6), slot (...), reps (..., 6)."""
-    from . import _selection  # numba compiles on first use: imported then, not with the package
+    from . import _selection
 
     ref = as_float_array(reference, "reference", (6,))
     if weights is None:
