@@ -452,7 +452,9 @@ PyInit__onepose(void)
     if (m == NULL) {
         return NULL;
     }
-    if (PyModule_AddFunctions(m, SK_SELECTION_METHODS) < 0) {
+    if (PyModule_AddFunctions(m, SK_SELECTION_METHODS) < 0
+        || PyModule_AddFunctions(m, SK_TARGET_METHODS) < 0
+        || PyModule_AddFunctions(m, SK_PATH_METHODS) < 0) {
         Py_DECREF(m);
         return NULL;
     }

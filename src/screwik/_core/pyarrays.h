@@ -21,5 +21,7 @@ int sk_check_array(PyObject *obj, const char *name, int type, int ndim, const np
 
 /* The binding tables of the other files, added to the module at its creation. */
 extern PyMethodDef SK_SELECTION_METHODS[];
+extern PyMethodDef SK_TARGET_METHODS[];
+extern PyMethodDef SK_PATH_METHODS[];
 
 #endif

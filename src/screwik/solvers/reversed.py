@@ -24,10 +24,10 @@ from collections.abc import Callable
 from typing import TYPE_CHECKING
 
 import numpy as np
-from numba import njit
 from numpy.typing import ArrayLike, NDArray
 
-from .._target import OK, STATUS_MESSAGES, read_target
+from .._onepose import inverse_targets as _inverse_targets
+from .._target import STATUS_MESSAGES
 from ..solutions import IKSolutions
 from ._base import Solver, as_pose_array
 
@@ -63,31 +63,6 @@ def inverse_poses(T: np.ndarray) -> np.ndarray:
     return out
 
 
-@njit(cache=True, nogil=True, error_model="numpy")
-def _inverse_target(T, length_scale, out):
-    """out = [R, p]⁻¹ with R the nearest rotation of T's block (read_target); returns the input
-    rotation error, or −status when T is refused."""
-    status, R, p, deviation = read_target(T, length_scale)
-    if status != OK:
-        return -float(status)
-    for r in range(3):
-        for c in range(3):
-            out[r, c] = R[c][r]
-        out[r, 3] = -(R[0][r] * p[0] + R[1][r] * p[1] + R[2][r] * p[2])
-        out[3, r] = 0.0
-    out[3, 3] = 1.0
-    return deviation
-
-
-@njit(cache=True, nogil=True, error_model="numpy")
-def _inverse_targets(T, length_scale, out, deviation, status):
-    """:func:`_inverse_target` over T (n, 4, 4)."""
-    for m in range(T.shape[0]):
-        error = _inverse_target(T[m], length_scale, out[m])
-        status[m] = int(-error) if error < 0.0 else OK
-        deviation[m] = max(error, 0.0)
-
-
 def inverse_targets(
     T: NDArray[np.float64], length_scale: float
 ) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
@@ -100,11 +75,11 @@ def inverse_targets(
         Where a target is not accepted by :func:`screwik._target.read_target` (the message of
         the solvers, with the index in a batch).
     """
-    flat = np.ascontiguousarray(T.reshape(-1, 4, 4))
+    flat = np.ascontiguousarray(T.reshape(-1, 4, 4), dtype=np.float64)
     out = np.empty_like(flat)
     deviation = np.empty(flat.shape[0])
     status = np.empty(flat.shape[0], dtype=np.int8)
-    _inverse_targets(flat, length_scale, out, deviation, status)
+    _inverse_targets(flat, float(length_scale), out, deviation, status)
     bad = np.flatnonzero(status)
     if bad.size:
         message = STATUS_MESSAGES[int(status[bad[0]])]
@@ -136,17 +111,20 @@ class ReversedSolver:
     def __init__(self, robot: Robot, make_solver: Callable[[Robot], Solver]) -> None:
         self.inner = make_solver(reversed_robot(robot))
         self.n_solutions = self.inner.n_solutions
-        self._length_scale = robot.length_scale
+        self._length_scale = float(robot.length_scale)
 
     def solve(self, T: ArrayLike, seed: ArrayLike | None = None) -> IKSolutions:
         """All solutions of T (..., 4, 4): the reversed chain's, joints put back in order."""
         T_arr = as_pose_array(T)
         if T_arr.shape == (4, 4):  # one pose: no batch bookkeeping
-            T_one = np.empty((4, 4))
-            error = _inverse_target(T_arr, self._length_scale, T_one)
-            if error < 0.0:
-                raise ValueError(f"T {STATUS_MESSAGES[int(-error)]}")
-            sols = self.inner.solve(T_one, None if seed is None else _reversed_joints(seed))
+            T_one = np.empty((1, 4, 4))
+            deviation = np.empty(1)
+            status = np.empty(1, dtype=np.int8)
+            _inverse_targets(T_arr.reshape(1, 4, 4), self._length_scale, T_one, deviation, status)
+            if status[0]:
+                raise ValueError(f"T {STATUS_MESSAGES[int(status[0])]}")
+            error = float(deviation[0])
+            sols = self.inner.solve(T_one[0], None if seed is None else _reversed_joints(seed))
             return IKSolutions._from_kernel(sols.q[:, ::-1].copy(), sols._flags, error)
         if T_arr.ndim < 2 or T_arr.shape[-2:] != (4, 4):
             raise ValueError(f"T must have shape (..., 4, 4), got {T_arr.shape}")

@@ -176,7 +176,7 @@ class CartesianPath:
 
     def _evaluate(self, segment: NDArray[np.intp], t: FloatArray) -> FloatArray:
         """Poses (n, 4, 4) at local parameters t (n,) of the segments (n,)."""
-        from ._evaluate import evaluate_poses  # numba compiles on first use
+        from ._evaluate import evaluate_poses
 
         T = np.empty((t.shape[0], 4, 4))
         evaluate_poses(
