@@ -6,10 +6,15 @@ just-in-time compilation at run time. A machine without a C compiler installs fr
 (built per platform, see the README's design notes); from source it cannot install.
 
 ``src/screwik/_core/tolerances.h`` is written here from ``screwik/tolerances.py``, the one place
-tolerances live, so that the C kernels and Python read the same numbers.
+tolerances live, so that the C kernels and Python read the same numbers. Likewise
+``_core/layout.h`` holds the layouts of the packed parameter vectors that Python writes and C
+reads (``_chain.py``'s chain, the ``_FIELDS`` of the solvers), read from their modules' source,
+and ``_core/elimination_tables.h`` the interpolation tables of ``solvers/_elimination.py``.
 """
 
 import ast
+import contextlib
+import runpy
 from pathlib import Path
 
 import numpy
@@ -38,7 +43,101 @@ def write_tolerances_header() -> None:
         header.write_text(text)
 
 
+def _write_if_changed(header: Path, text: str) -> None:
+    if not header.exists() or header.read_text() != text:
+        header.write_text(text)
+
+
+def _integer_constants(source: Path, env: dict[str, object]) -> dict[str, object]:
+    """Every module-level ``NAME = expression`` of ``source`` whose expression is made of
+    integers, names already known (``env``, then the module's earlier constants), tuples and
+    + − * //: evaluated without importing the module (numba)."""
+
+    def value(node: ast.expr) -> object:
+        if isinstance(node, ast.Constant) and isinstance(node.value, (int, str)):
+            return node.value
+        if isinstance(node, ast.Name):
+            return env[node.id]
+        if isinstance(node, ast.Tuple):
+            return tuple(value(e) for e in node.elts)
+        if isinstance(node, ast.BinOp):
+            a, b = value(node.left), value(node.right)
+            ops = {ast.Add: int.__add__, ast.Sub: int.__sub__, ast.Mult: int.__mul__,
+                   ast.FloorDiv: int.__floordiv__}  # fmt: skip
+            return ops[type(node.op)](a, b)  # type: ignore[arg-type]
+        raise KeyError(ast.dump(node))
+
+    env = dict(env)
+    for node in ast.parse(source.read_text()).body:
+        if isinstance(node, ast.Assign) and len(node.targets) == 1:
+            target = node.targets[0]
+            if isinstance(target, ast.Name):
+                with contextlib.suppress(KeyError, TypeError):  # not an integer constant
+                    env[target.id] = value(node.value)
+    return env
+
+
+#: (module, C prefix, the module's constants as C names, the name of its _FIELDS tuple or None)
+LAYOUTS = (
+    ("_chain.py", "CHAIN",
+     {"_JOINT": "JOINT", "_HOME_R": "HOME_R", "_HOME_P": "HOME_P", "_SCALE": "SCALE",
+      "CHAIN_SIZE": "SIZE"}, None),
+    ("solvers/general.py", "GENERAL",
+     {"N_SOLUTIONS": "N_SOLUTIONS", "MAX_ARRANGEMENTS": "MAX_ARRANGEMENTS"}, "_FIELDS"),
+)  # fmt: skip
+
+
+def write_layout_header() -> None:
+    """``_core/layout.h``: the packed layouts of :data:`LAYOUTS` as macros, PREFIX_NAME; a
+    ``_FIELDS`` tuple ((name, size), ...) gives each field's offset, PREFIX_FIELD, and the total,
+    PREFIX_N_PARAMS."""
+    lines = [
+        "/* Written by setup.py from the modules that pack the parameter vectors (their",
+        " * constants and _FIELDS): the offsets C reads are the ones Python writes. */",
+        "#ifndef SCREWIK_LAYOUT_H",
+        "#define SCREWIK_LAYOUT_H",
+    ]
+    env: dict[str, object] = {}
+    for module, prefix, names, fields in LAYOUTS:
+        env = _integer_constants(HERE / "src" / "screwik" / module, env)
+        lines.append(f"/* screwik/{module} */")
+        for name, c_name in names.items():
+            lines.append(f"#define {prefix}_{c_name} {int(env[name])}")  # type: ignore[call-overload]
+        if fields is not None:
+            offset = 0
+            for field, size in env[fields]:  # type: ignore[attr-defined]
+                lines.append(f"#define {prefix}_{field.upper()} {offset}")
+                offset += size
+            lines.append(f"#define {prefix}_N_PARAMS {offset}")
+    lines.append("#endif")
+    _write_if_changed(CORE / "layout.h", "\n".join(lines) + "\n")
+
+
+def write_elimination_tables() -> None:
+    """``_core/elimination_tables.h``: the interpolation tables of ``solvers/_elimination.py``
+    (NumPy only), exactly, as hexadecimal literals."""
+    tables = runpy.run_path(str(HERE / "src" / "screwik" / "solvers" / "_elimination.py"))
+    lines = [
+        "/* Written by setup.py from screwik/solvers/_elimination.py (its tables, exactly). */",
+        "#ifndef SCREWIK_ELIMINATION_TABLES_H",
+        "#define SCREWIK_ELIMINATION_TABLES_H",
+        f"enum {{ N_DEGREE = {tables['N_DEGREE']}, N_NODES = {tables['N_NODES']} }};",
+    ]
+    for name in ("NODE_COS", "NODE_SIN", "VINV", "DFT_COS", "DFT_SIN"):
+        table = numpy.asarray(tables[name], dtype=numpy.float64)
+        dims = "".join(f"[{n}]" for n in table.shape)
+        rows = table.reshape(-1, table.shape[-1])
+        body = ",\n    ".join("{" + ", ".join(float(x).hex() for x in row) + "}" for row in rows)
+        if table.ndim == 1:
+            body = ", ".join(float(x).hex() for x in table)
+        lines.append(f"static const double {name}{dims} = {{\n    {body}}};")
+    lines.append("#endif")
+    _write_if_changed(CORE / "elimination_tables.h", "\n".join(lines) + "\n")
+
+
 write_tolerances_header()
+write_layout_header()
+write_elimination_tables()
 
 setup(
     ext_modules=[
