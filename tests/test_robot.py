@@ -326,6 +326,43 @@ def test_empty_batch(ur5: Robot) -> None:
     assert ur5.jacobian(np.zeros((0, 6))).shape == (0, 6, 6)
 
 
+def test_threaded_batches_equal_serial_batches_and_one_pose_calls(ur5: Robot) -> None:
+    """FK and Jacobian batches split over threads (C, GIL released) give bit for bit the serial
+    batch and the one-pose call, also for a strided one-pose q (read with its strides)."""
+    from screwik._parallel import set_num_threads
+
+    rng = np.random.default_rng(12)
+    q = rng.uniform(-np.pi, np.pi, size=(5000, 6))
+    set_num_threads(3)
+    try:
+        T, J = ur5.fk(q), ur5.jacobian(q)
+    finally:
+        set_num_threads(None)
+    set_num_threads(1)
+    try:
+        np.testing.assert_array_equal(ur5.fk(q), T)
+        np.testing.assert_array_equal(ur5.jacobian(q), J)
+    finally:
+        set_num_threads(None)
+    strided = np.zeros((6, 3))
+    for m in range(0, q.shape[0], 97):
+        np.testing.assert_array_equal(ur5.fk(q[m]), T[m])
+        np.testing.assert_array_equal(ur5.jacobian(q[m]), J[m])
+        strided[:, 1] = q[m]
+        np.testing.assert_array_equal(ur5.fk(strided[:, 1]), T[m])
+
+
+def test_fk_of_one_pose_names_a_bad_angle(ur5: Robot) -> None:
+    """The one-pose C call leaves a NaN or infinite q to the checks that name it."""
+    for bad in (np.nan, np.inf, -np.inf):
+        q = np.zeros(6)
+        q[3] = bad
+        with pytest.raises(
+            ValueError, match=r"q contains NaN or infinity \(first at index \(3,\)\)"
+        ):
+            ur5.fk(q)
+
+
 def test_fk_accepts_lists_and_leaves_input_alone(ur5: Robot) -> None:
     q = np.array([0.1, 0.2, 0.3, 0.4, 0.5, 0.6])
     q_before = q.copy()

@@ -1,8 +1,8 @@
 """Compiled kinematics of a 6R chain in POE form: forward kinematics, space Jacobian, Newton.
 
-One copy of the product of exponentials for the whole library: :meth:`screwik.Robot.fk` and
-:meth:`~screwik.Robot.jacobian` run these kernels (batched under ``prange``), and the solvers
-call them to refine solutions on a robot's true model (:mod:`screwik.refine`).
+The solvers still compiled by numba call these kernels to refine solutions on a robot's true
+model; their C counterparts (``src/screwik/_core/chain.h``, the same operations in the same
+order) serve :meth:`screwik.Robot.fk`, :meth:`~screwik.Robot.jacobian` and the C solvers.
 
 A chain is packed once per robot into a flat float64 vector (:func:`pack_chain`): per joint the
 unit axis ω_i, a point p_i on it and the two vectors ω_i × p_i and ω_i × (ω_i × p_i), then the
@@ -21,11 +21,10 @@ import math
 from typing import TYPE_CHECKING
 
 import numpy as np
-from numba import njit, prange
+from numba import njit
 from numpy.typing import NDArray
 
 from . import _vec3 as v3
-from ._parallel import launch
 
 if TYPE_CHECKING:
     from .robot import Robot
@@ -312,81 +311,3 @@ def least_sensitive_direction(J, A, V, out):
     for k in range(6):
         out[k] = V[k, smallest]
     return math.sqrt(max(A[smallest, smallest], 0.0))
-
-
-# --------------------------------------------------------------------------------------------
-# Batched loops for Robot.fk / Robot.jacobian.
-# --------------------------------------------------------------------------------------------
-
-_PARALLEL_MIN = 2048  # below this many poses the serial loop is faster than thread start-up
-
-
-@_jit
-def _write_pose(T, R, p):
-    for r in range(3):
-        for c in range(3):
-            T[r, c] = R[r][c]
-        T[r, 3] = p[r]
-        T[3, r] = 0.0
-    T[3, 3] = 1.0
-
-
-@_jit
-def fk_one(C, q, T):
-    """T (4, 4) = T_base_tool(q) for one q (6,); False (T untouched) if q is not finite."""
-    for j in range(6):
-        if not math.isfinite(q[j]):
-            return False
-    R, p = fk_tuple(C, q)
-    _write_pose(T, R, p)
-    return True
-
-
-@_jit
-def fk_serial(C, q, T):
-    """T[m] = T_base_tool(q[m]) for q (n, 6), T (n, 4, 4)."""
-    for m in range(q.shape[0]):
-        R, p = fk_tuple(C, q[m])
-        _write_pose(T[m], R, p)
-
-
-@njit(cache=True, nogil=True, parallel=True, error_model="numpy")
-def fk_parallel(C, q, T):
-    """:func:`fk_serial` under ``prange``."""
-    for m in prange(q.shape[0]):
-        R, p = fk_tuple(C, q[m])
-        _write_pose(T[m], R, p)
-
-
-@_jit
-def jacobian_serial(C, q, J):
-    """J[m] = the space Jacobian at q[m], for q (n, 6), J (n, 6, 6)."""
-    for m in range(q.shape[0]):
-        fk_and_jacobian(C, q[m], J[m])
-
-
-@njit(cache=True, nogil=True, parallel=True, error_model="numpy")
-def jacobian_parallel(C, q, J):
-    """:func:`jacobian_serial` under ``prange``."""
-    for m in prange(q.shape[0]):
-        fk_and_jacobian(C, q[m], J[m])
-
-
-def fk_batch(C: NDArray[np.float64], q: NDArray[np.float64]) -> NDArray[np.float64]:
-    """Poses (n, 4, 4) of the joints q (n, 6) (C-contiguous float64)."""
-    T = np.empty((q.shape[0], 4, 4))
-    if q.shape[0] >= _PARALLEL_MIN:
-        launch(fk_parallel, C, q, T)
-    else:
-        fk_serial(C, q, T)
-    return T
-
-
-def jacobian_batch(C: NDArray[np.float64], q: NDArray[np.float64]) -> NDArray[np.float64]:
-    """Space Jacobians (n, 6, 6) at the joints q (n, 6) (C-contiguous float64)."""
-    J = np.empty((q.shape[0], 6, 6))
-    if q.shape[0] >= _PARALLEL_MIN:
-        launch(jacobian_parallel, C, q, J)
-    else:
-        jacobian_serial(C, q, J)
-    return J

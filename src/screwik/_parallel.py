@@ -6,14 +6,16 @@ numba runs ``parallel=True`` kernels on one of three threading layers (numba's d
 OpenMP runtime is installed, may not: two Python threads launching parallel kernels at the same
 time abort the whole process ("Terminating: Concurrent access has been detected").
 
-:func:`launch` is how screwik starts every parallel kernel (batched IK, FK, Jacobians and the
-refinement of calibrated arms). It serialises the launches with one lock unless the active layer
-is known to be thread-safe; the layer is known only once numba has started it, so the first
-launch of a process is always serialised. One-pose calls run serially and never take the lock.
-What this guarantees: concurrent screwik calls from any number of threads are safe, on every
-layer; under ``workqueue`` their parallel parts take turns (each still uses every core).
-Parallel numba code of the application itself is not covered: under ``workqueue`` it must not
-run at the same time as screwik's.
+:func:`launch` is how screwik starts every parallel numba kernel (batched IK of the families
+still compiled by numba, and the refinement of calibrated arms); the C core's batches (FK,
+Jacobians and the families ported to C) start their own threads with the GIL released, take
+their count from :func:`num_threads` and need no lock. :func:`launch` serialises the launches
+with one lock unless the active layer is known to be thread-safe; the layer is known only once
+numba has started it, so the first launch of a process is always serialised. One-pose calls run
+serially and never take the lock. What this guarantees: concurrent screwik calls from any number
+of threads are safe, on every layer; under ``workqueue`` their parallel parts take turns (each
+still uses every core). Parallel numba code of the application itself is not covered: under
+``workqueue`` it must not run at the same time as screwik's.
 """
 
 from __future__ import annotations
@@ -23,7 +25,20 @@ import threading
 from collections.abc import Callable
 from typing import Any
 
-__all__ = ["THREAD_SAFE_LAYERS", "launch", "num_threads", "set_num_threads"]
+__all__ = [
+    "PARALLEL_MIN",
+    "THREAD_SAFE_LAYERS",
+    "batch_threads",
+    "launch",
+    "num_threads",
+    "set_num_threads",
+]
+
+#: Batches of fewer poses run on the calling thread (``serial`` kernel): ~0.5 µs a pose against
+#: tens of µs to wake the thread pool, milliseconds when other processes hold the cores. Here,
+#: not in :mod:`screwik.solvers._base` (which re-exports it), so that :class:`screwik.Robot`'s
+#: FK and Jacobian read it without importing the solvers.
+PARALLEL_MIN = 512
 
 _threads: int | None = None
 
@@ -46,6 +61,12 @@ def num_threads() -> int:
         return len(os.sched_getaffinity(0))
     except AttributeError:  # not on Linux
         return os.cpu_count() or 1
+
+
+def batch_threads(n: int) -> int:
+    """The threads for a compiled batch of ``n`` items: :func:`num_threads`, or 1 (the calling
+    thread) below :data:`PARALLEL_MIN`."""
+    return num_threads() if n >= PARALLEL_MIN else 1
 
 
 def set_num_threads(n: int | None) -> None:

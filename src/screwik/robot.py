@@ -26,7 +26,11 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 from numpy.typing import ArrayLike
 
-from . import _chain as kernels
+from ._chain import pack_chain
+from ._onepose import fk_batch as _fk_batch
+from ._onepose import fk_one as _fk_one
+from ._onepose import jacobian_batch as _jacobian_batch
+from ._parallel import batch_threads
 from ._validation import FloatArray, as_float_array, as_poses, as_unit_vectors, real_array
 
 if TYPE_CHECKING:
@@ -559,7 +563,7 @@ class Robot:
     @cached_property
     def _chain(self) -> FloatArray:
         """The packed chain read by the compiled kernels (:func:`screwik._chain.pack_chain`)."""
-        return kernels.pack_chain(self)
+        return pack_chain(self)
 
     def _flat_q(self, q: ArrayLike) -> tuple[FloatArray, tuple[int, ...]]:
         q_arr = self._check_q(q)
@@ -568,7 +572,7 @@ class Robot:
     def fk(self, q: ArrayLike) -> FloatArray:
         """Forward kinematics ``T_base_tool(q) = exp(ξ̂1 q1) ⋯ exp(ξ̂6 q6) · home``.
 
-        Compiled (:mod:`screwik._chain`), and parallel over cores for large batches.
+        Compiled (``src/screwik/_core/chain.h``), and parallel over cores for large batches.
 
         Parameters
         ----------
@@ -586,11 +590,12 @@ class Robot:
             If the last dimension of ``q`` is not 6 or ``q`` holds NaN or infinity.
         """
         if type(q) is np.ndarray and q.shape == _ONE_Q and q.dtype == np.float64:
-            T = np.empty((4, 4))  # one pose: the kernel checks finiteness itself
-            if kernels.fk_one(self._chain, q, T):
+            T = _fk_one(self._chain, q)  # one pose: None when q is not finite (named below)
+            if T is not None:
                 return T
         q_flat, batch = self._flat_q(q)
-        return kernels.fk_batch(self._chain, q_flat).reshape(*batch, 4, 4)
+        T = _fk_batch(self._chain, q_flat, batch_threads(q_flat.shape[0]))
+        return T.reshape(*batch, 4, 4)
 
     def jacobian(self, q: ArrayLike) -> FloatArray:
         """Space Jacobian, shape (..., 6, 6), rows ordered ``[v; ω]``.
@@ -617,7 +622,8 @@ class Robot:
             If the last dimension of ``q`` is not 6 or ``q`` holds NaN or infinity.
         """
         q_flat, batch = self._flat_q(q)
-        return kernels.jacobian_batch(self._chain, q_flat).reshape(*batch, 6, 6)
+        J = _jacobian_batch(self._chain, q_flat, batch_threads(q_flat.shape[0]))
+        return J.reshape(*batch, 6, 6)
 
     # ------------------------------------------------------------------ inverse kinematics
 

@@ -50,7 +50,7 @@ from typing import Any, NamedTuple, Protocol
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from .._parallel import launch, num_threads
+from .._parallel import PARALLEL_MIN, launch, num_threads
 from .._target import STATUS_MESSAGES
 from ..solutions import N_FLAGS, IKSolutions
 
@@ -151,10 +151,6 @@ def check_seed(seed: ArrayLike, batch: tuple[int, ...]) -> NDArray[np.float64]:
         raise ValueError("seed contains NaN or infinity")
     return _frozen(s.reshape(6) if not batch else s)
 
-
-#: Batches of fewer poses run on the calling thread (``serial`` kernel): ~0.5 µs a pose against
-#: tens of µs to wake the thread pool, milliseconds when other processes hold the cores.
-PARALLEL_MIN = 512
 
 _ZERO_SEEDS = np.zeros((1, 6))
 _ZERO_SEEDS.setflags(write=False)
