@@ -84,6 +84,7 @@ LAYOUTS = (
       "CHAIN_SIZE": "SIZE"}, None),
     ("solvers/general.py", "GENERAL",
      {"N_SOLUTIONS": "N_SOLUTIONS", "MAX_ARRANGEMENTS": "MAX_ARRANGEMENTS"}, "_FIELDS"),
+    ("solvers/refined.py", "REFINED", {}, "_FIELDS"),
 )  # fmt: skip
 
 

@@ -186,8 +186,9 @@ def test_calibrated_arm_out_of_reach_is_least_squares_not_unconverged() -> None:
 
 
 def test_least_sensitive_direction_is_the_last_right_singular_vector() -> None:
-    """Against NumPy's SVD (LAPACK), on random and nearly rank-deficient 6 × 6 matrices."""
-    from screwik._chain import least_sensitive_direction
+    """Against NumPy's SVD (LAPACK), on random and nearly rank-deficient 6 × 6 matrices (the C
+    kernel of src/screwik/_core/chain.h that the refinement calls)."""
+    from screwik._onepose import least_sensitive_direction
 
     rng = np.random.default_rng(4)
     for k in range(20):
@@ -195,7 +196,7 @@ def test_least_sensitive_direction_is_the_last_right_singular_vector() -> None:
         if k % 2:
             J[:, 5] = J[:, 4] + 10.0 ** -rng.uniform(3, 9) * rng.normal(size=6)
         out = np.empty(6)
-        sigma = least_sensitive_direction(J, np.empty((6, 7)), np.empty((6, 6)), out)
+        sigma = least_sensitive_direction(J, out)
         _, S, vt = np.linalg.svd(J)
         assert abs(abs(out @ vt[-1]) - 1.0) <= 1e-10
         assert sigma == pytest.approx(S[-1], rel=1e-6, abs=1e-7 * S[0])

@@ -455,7 +455,8 @@ PyInit__onepose(void)
     if (PyModule_AddFunctions(m, SK_SELECTION_METHODS) < 0
         || PyModule_AddFunctions(m, SK_TARGET_METHODS) < 0
         || PyModule_AddFunctions(m, SK_PATH_METHODS) < 0
-        || PyModule_AddFunctions(m, SK_CHAIN_METHODS) < 0) {
+        || PyModule_AddFunctions(m, SK_CHAIN_METHODS) < 0
+        || PyModule_AddFunctions(m, SK_REFINED_METHODS) < 0) {
         Py_DECREF(m);
         return NULL;
     }

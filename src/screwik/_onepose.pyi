@@ -15,3 +15,47 @@ def jacobian_batch(
     C: NDArray[np.float64], q: NDArray[np.float64], n_threads: int, /
 ) -> NDArray[np.float64]: ...
 def least_sensitive_direction(J: NDArray[np.float64], out: NDArray[np.float64], /) -> float: ...
+
+# refined.c: the compiled refinement of calibrated arms (screwik/solvers/refined.py)
+def refine_many(
+    P: NDArray[np.float64],
+    T: NDArray[np.float64],
+    q: NDArray[np.float64],
+    flags: NDArray[np.bool_],
+    met: NDArray[np.bool_],
+    n_threads: int,
+    /,
+) -> None: ...
+def refine_and_widen(
+    P: NDArray[np.float64],
+    T: NDArray[np.float64],
+    q: NDArray[np.float64],
+    q_ideal: NDArray[np.float64],
+    flags: NDArray[np.bool_],
+    met: NDArray[np.bool_],
+    q_out: NDArray[np.float64],
+    flags_out: NDArray[np.bool_],
+    /,
+) -> int: ...
+def widen(
+    P: NDArray[np.float64],
+    q: NDArray[np.float64],
+    q_ideal: NDArray[np.float64],
+    flags: NDArray[np.bool_],
+    met: NDArray[np.bool_],
+    q_out: NDArray[np.float64],
+    flags_out: NDArray[np.bool_],
+    doubtful: NDArray[np.bool_],
+    /,
+) -> None: ...
+def polish(
+    P: NDArray[np.float64],
+    T: NDArray[np.float64],
+    q: NDArray[np.float64],
+    flags: NDArray[np.bool_],
+    met: NDArray[np.bool_],
+    poses: NDArray[np.intp],
+    slots: NDArray[np.intp],
+    candidates: NDArray[np.float64],
+    /,
+) -> None: ...

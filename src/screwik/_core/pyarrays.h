@@ -24,5 +24,6 @@ extern PyMethodDef SK_SELECTION_METHODS[];
 extern PyMethodDef SK_TARGET_METHODS[];
 extern PyMethodDef SK_PATH_METHODS[];
 extern PyMethodDef SK_CHAIN_METHODS[];
+extern PyMethodDef SK_REFINED_METHODS[];
 
 #endif

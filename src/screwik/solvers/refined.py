@@ -8,7 +8,8 @@ would be wrong by about the deviation times the reach, unflagged. Instead:
 1. the family's closed form solves the pose on :func:`screwik.families.ideal_model` (the
    nearest ideal arm), giving every branch within about the deviation of the true one;
 2. every branch is refined on the robot's **true** model by damped Newton on its POE
-   forward kinematics (:func:`screwik._chain.newton`, quadratic: 3–4 steps from 1e-3);
+   forward kinematics (``newton`` of ``src/screwik/_core/chain.h``, quadratic: 3–4 steps
+   from 1e-3);
 3. a branch that does not converge, or converges onto an earlier branch's solution, is retried
    from points along the direction its Jacobian is least sensitive to (near a singularity the
    true solutions sit along it, up to a radian away from the ideal model's);
@@ -42,23 +43,16 @@ from collections.abc import Callable
 from typing import TYPE_CHECKING
 
 import numpy as np
-from numba import njit, prange
 from numpy.typing import ArrayLike, NDArray
 
-from .._chain import (
-    CHAIN_SIZE,
-    fk_and_jacobian,
-    fk_tuple,
-    least_sensitive_direction,
-    newton,
-    pack_chain,
-    pose_residual,
-)
-from .._parallel import launch
-from .._target import OK, read_target
-from ..solutions import LEAST_SQUARES, N_FLAGS, SINGULAR, UNCONVERGED, VALID, IKSolutions
-from ..tolerances import FK_CHECK_RTOL
-from ._base import PARALLEL_MIN, Solver, as_pose_array, check_seed
+from .._chain import CHAIN_SIZE, pack_chain
+from .._onepose import polish as _polish
+from .._onepose import refine_and_widen as _refine_and_widen
+from .._onepose import refine_many as _refine_many
+from .._onepose import widen as _widen
+from .._parallel import batch_threads
+from ..solutions import LEAST_SQUARES, N_FLAGS, UNCONVERGED, VALID, IKSolutions
+from ._base import Solver, as_pose_array, check_seed
 from .reversed import inverse_poses
 
 if TYPE_CHECKING:
@@ -111,254 +105,41 @@ _RETRY_STEPS = (0.03, -0.03, 0.1, -0.1, 0.3, -0.3, 0.5 * math.pi, -0.5 * math.pi
 # Two refined branches closer than this (radians, every joint, after wrapping) are one solution.
 _SAME_SOLUTION = 1e-9
 
+# Newton's stall rule: steps in a row that fail to halve the residual before it gives up while
+# the residual is still large (src/screwik/_core/chain.h: newton).
+_PATIENCE = 3
 
-@njit(cache=True, nogil=True, error_model="numpy")
-def _wrap(angle):
-    """angle in (−π, π]."""
-    turns = (angle + math.pi) / (2.0 * math.pi)
-    shifted = (angle + math.pi) - 2.0 * math.pi * math.floor(turns)  # in [0, 2π)
-    if shifted <= 0.0:
-        shifted += 2.0 * math.pi
-    return shifted - math.pi
-
-
-@njit(cache=True, nogil=True, error_model="numpy")
-def _same(a, b):
-    for j in range(6):  # noqa: SIM110 (numba compiles no generator expressions)
-        if abs(_wrap(a[j] - b[j])) > _SAME_SOLUTION:
-            return False
-    return True
-
-
-@njit(cache=True, nogil=True, error_model="numpy")
-def _converged(pos_err, rot_err):
-    return pos_err <= FK_CHECK_RTOL and rot_err <= FK_CHECK_RTOL
+# Layout of the parameter vector of the compiled refinement (src/screwik/_core/refined.c reads
+# it through layout.h, REFINED_*, which setup.py writes from this tuple's source: sizes are
+# integers or _chain.py's constants): the true model's packed chain, then the settings above;
+# the retry steps last (their count is what follows their offset).
+_FIELDS = (
+    ("chain", CHAIN_SIZE),
+    ("reach_gap", 1),
+    ("far_move", 1),
+    ("newton_steps", 1),
+    ("patience", 1),
+    ("same_solution", 1),
+    ("retry_steps", 9),
+)
 
 
-@njit(cache=True, nogil=True, error_model="numpy")
-def _is_new(q, flags, k, every):
-    """q[k] differs from every accepted (exact) branch: those before slot k while the branches
-    are refined in order, every other one (``every``) once they all are."""
-    for i in range(q.shape[0] if every else k):
-        if i == k:
-            continue
-        exact = flags[VALID, i] and not (flags[LEAST_SQUARES, i] or flags[UNCONVERGED, i])
-        if exact and _same(q[i], q[k]):
-            return False
-    return True
-
-
-@njit(cache=True, nogil=True, error_model="numpy")
-def _null_direction(C, q, J, A, out):
-    """The unit joint direction the Jacobian at q (position rows / length scale) is least
-    sensitive to: where a nearly singular branch's true solutions lie."""
-    fk_and_jacobian(C, q, J)
-    L = C[CHAIN_SIZE - 1]
-    for r in range(3):
-        for c in range(6):
-            J[r, c] /= L
-    least_sensitive_direction(J, A, np.empty((6, 6)), out)
-
-
-@njit(cache=True, nogil=True, error_model="numpy")
-def _search(C, R_T, p_T, q, flags, k, origin, J, A, e, dq, direction, every):
-    """Look for a new solution into slot k from points along the near-null direction at
-    ``origin``; True when one was found (q[k] holds it). ``every``: as in :func:`_is_new`."""
-    _null_direction(C, origin, J, A, direction)
-    for t in _RETRY_STEPS:
-        for j in range(6):
-            q[k, j] = origin[j] + t * direction[j]
-        pos_err, rot_err = newton(C, R_T, p_T, q[k], MAX_NEWTON_STEPS, J, A, e, dq)
-        if _converged(pos_err, rot_err) and _is_new(q, flags, k, every):
-            return True
-    return False
-
-
-@njit(cache=True, nogil=True, error_model="numpy")
-def _near_miss(C, R_T, p_T, q, reach_gap):
-    """The ideal model's closest configuration q misses the target by at most ``reach_gap``
-    on the true model (position / length scale, rotation): the true model may reach it."""
-    R, p = fk_tuple(C, q)
-    pos_err, rot_err = pose_residual(C, R_T, p_T, R, p)
-    return pos_err <= reach_gap and rot_err <= reach_gap
-
-
-@njit(cache=True, nogil=True, error_model="numpy")
-def _refine_pose(C, reach_gap, T, q, flags, met, J, A, e, dq, starts, direction):
-    """Refine every branch of one pose on the true model: q (K, 6), flags (4, K) in place;
-    starts (K, 6) is workspace. A branch that did not converge, or converged onto an earlier
-    one (``met[k]`` set), is left at the ideal model's joints, flagged unconverged: the
-    compensation pass (:meth:`RefinedSolver._compensate`) takes it from there."""
-    status, R_T, p_T, _ = read_target(T, C[CHAIN_SIZE - 1])
-    if status != OK:
-        return
-    K = q.shape[0]
-    was_least_squares = np.zeros(K, dtype=np.bool_)
-    for k in range(K):
-        if flags[VALID, k] and flags[LEAST_SQUARES, k]:
-            # Out of the ideal model's reach by more than the models differ: out of the true
-            # model's too; keep the ideal model's closest configuration, not worth a search.
-            was_least_squares[k] = _near_miss(C, R_T, p_T, q[k], reach_gap)
-        for j in range(6):
-            starts[k, j] = q[k, j]
-    for k in range(K):
-        if not flags[VALID, k] or (flags[LEAST_SQUARES, k] and not was_least_squares[k]):
-            continue
-        pos_err, rot_err = newton(C, R_T, p_T, q[k], MAX_NEWTON_STEPS, J, A, e, dq)
-        converged = _converged(pos_err, rot_err)
-        found = converged and _is_new(q, flags, k, False)
-        if not found:  # a nearly singular branch: its true solutions lie along the null direction
-            found = _search(C, R_T, p_T, q, flags, k, starts[k], J, A, e, dq, direction, False)
-        if found:
-            flags[LEAST_SQUARES, k] = False
-            flags[UNCONVERGED, k] = False
-        elif flags[LEAST_SQUARES, k]:  # out of reach of the true model too: the ideal answer
-            for j in range(6):
-                q[k, j] = starts[k, j]
-        else:
-            met[k] = converged
-            flags[UNCONVERGED, k] = True
-            for j in range(6):
-                q[k, j] = starts[k, j]
-    # Where the ideal model was out of reach (a stretched elbow, say), the true model may reach
-    # the pose twice close by: look for a second solution into the free slots.
-    for source in range(K):
-        if not was_least_squares[source]:
-            continue
-        for k in range(K):
-            if flags[VALID, k]:
-                continue
-            if _search(C, R_T, p_T, q, flags, k, starts[source], J, A, e, dq, direction, True):
-                flags[VALID, k] = True
-                flags[LEAST_SQUARES, k] = False
-                flags[SINGULAR, k] = False
-                flags[UNCONVERGED, k] = False
-            else:
-                for j in range(6):
-                    q[k, j] = np.nan
-            break
-    for k in range(K):
-        for j in range(6):
-            q[k, j] = _wrap(q[k, j])
-
-
-@njit(cache=True, nogil=True, error_model="numpy")
-def _drop(q, flags, k):
-    for f in range(flags.shape[0]):
-        flags[f, k] = False
-    for j in range(6):
-        q[k, j] = np.nan
-
-
-@njit(cache=True, nogil=True, error_model="numpy")
-def _polish(C, T, q, flags, met, poses, slots, candidates):
-    """Newton from each compensated candidate (serially: candidates of one pose are checked
-    against each other); a converged new solution replaces its slot, exact. What is left: a
-    branch that only met others is dropped, the rest stay unconverged."""
-    J = np.empty((6, 6))
-    A = np.empty((6, 7))
-    e = np.empty(6)
-    dq = np.empty(6)
-    for c in range(poses.shape[0]):
-        m, k = poses[c], slots[c]
-        status, R_T, p_T, _ = read_target(T[m], C[CHAIN_SIZE - 1])
-        if status != OK:
-            continue
-        trial = candidates[c].copy()
-        pos_err, rot_err = newton(C, R_T, p_T, trial, MAX_NEWTON_STEPS, J, A, e, dq)
-        if _converged(pos_err, rot_err):
-            saved = q[m, k].copy()
-            for j in range(6):
-                q[m, k, j] = _wrap(trial[j])
-            if _is_new(q[m], flags[:, m], k, True):
-                flags[UNCONVERGED, m, k] = False
-                continue
-            for j in range(6):
-                q[m, k, j] = saved[j]
-        if met[m, k]:
-            _drop(q[m], flags[:, m], k)
-
-
-@njit(cache=True, nogil=True, error_model="numpy")
-def _widen_pose(q, q_ideal, flags, met, far_move, q_out, flags_out):
-    """One pose of :func:`_widen`: q, q_ideal (K, 6), flags (4, K), met (K), into q_out
-    (K_out, 6), flags_out (4, K_out). Returns whether the pose is in doubt."""
-    K = q.shape[0]
-    F = flags.shape[0]
-    bad = False
-    any_exact = False
-    for k in range(K):
-        for j in range(6):
-            q_out[k, j] = q[k, j]
-            if abs(_wrap(q[k, j] - q_ideal[k, j])) > far_move:  # NaN: False
-                bad = True
-        for f in range(F):
-            flags_out[f, k] = flags[f, k]
-        if flags[UNCONVERGED, k] or met[k]:
-            bad = True
-        elif flags[VALID, k] and not flags[LEAST_SQUARES, k]:
-            any_exact = True
-    for k in range(K, q_out.shape[0]):
-        for j in range(6):
-            q_out[k, j] = np.nan
-        for f in range(F):
-            flags_out[f, k] = False
-    return bad or not any_exact
-
-
-@njit(cache=True, nogil=True, error_model="numpy")
-def _widen(q, q_ideal, flags, met, far_move, q_out, flags_out, doubtful):
-    """Copy the family's K slots into the first K of the wide result (the rest NaN, flags
-    False) and mark each pose in doubt: a branch unconverged, lost (met another) or moved
-    farther than ``far_move`` from the ideal model's, or no exact solution. One pass, so that
-    a calibrated arm's one-pose call pays a microsecond for it, not numpy's overheads."""
-    for m in range(q.shape[0]):
-        doubtful[m] = _widen_pose(
-            q[m], q_ideal[m], flags[:, m], met[m], far_move, q_out[m], flags_out[:, m]
-        )
-
-
-@njit(cache=True, nogil=True, parallel=True, error_model="numpy")
-def _refine_many(C, reach_gap, T, q, flags, met):
-    """Poses T (n, 4, 4), branches q (n, K, 6), flags (4, n, K) and met (n, K), in parallel."""
-    for m in prange(T.shape[0]):
-        _refine_one(C, reach_gap, T[m], q[m], flags[:, m], met[m])
-
-
-@njit(cache=True, nogil=True, error_model="numpy")
-def _refine_serial(C, reach_gap, T, q, flags, met):
-    """:func:`_refine_many` on the calling thread (small batches)."""
-    for m in range(T.shape[0]):
-        _refine_one(C, reach_gap, T[m], q[m], flags[:, m], met[m])
-
-
-@njit(cache=True, nogil=True, error_model="numpy")
-def _refine_and_widen(C, reach_gap, far_move, T, q, q_ideal, flags, met, q_out, flags_out):
-    """One pose in one compiled call (a calibrated arm's one-pose path): keep the ideal
-    model's branches q (K, 6) in q_ideal, refine q and flags (4, K) in place, then, unless a
-    branch is left unconverged, widen into q_out (K_out, 6), flags_out (4, K_out).
-
-    Returns 1 when a branch is unconverged (the caller compensates and widens), 2 when the
-    widened pose is in doubt (the caller asks the general solver), 0 when q_out, flags_out are
-    the answer."""
-    q_ideal[:] = q
-    _refine_one(C, reach_gap, T, q, flags, met)
-    for k in range(q.shape[0]):
-        if flags[UNCONVERGED, k]:
-            return 1
-    return 2 if _widen_pose(q, q_ideal, flags, met, far_move, q_out, flags_out) else 0
-
-
-@njit(cache=True, nogil=True, error_model="numpy")
-def _refine_one(C, reach_gap, T, q, flags, met):
-    """One pose, with its own workspaces (also the path of a single pose: no thread launch)."""
-    J = np.empty((6, 6))
-    A = np.empty((6, 7))
-    e = np.empty(6)
-    dq = np.empty(6)
-    starts = np.empty(q.shape)
-    direction = np.empty(6)
-    _refine_pose(C, reach_gap, T, q, flags, met, J, A, e, dq, starts, direction)
+def _pack(robot: Robot, reach_gap: float) -> NDArray[np.float64]:
+    """The parameter vector of :data:`_FIELDS` for ``robot`` (read-only)."""
+    values = {
+        "chain": pack_chain(robot),
+        "reach_gap": reach_gap,
+        "far_move": FALLBACK_MOVE,
+        "newton_steps": MAX_NEWTON_STEPS,
+        "patience": _PATIENCE,
+        "same_solution": _SAME_SOLUTION,
+        "retry_steps": _RETRY_STEPS,
+    }
+    out = np.concatenate(
+        [np.asarray(values[name], dtype=np.float64).reshape(size) for name, size in _FIELDS]
+    )
+    out.setflags(write=False)
+    return out
 
 
 class RefinedSolver:
@@ -391,8 +172,7 @@ class RefinedSolver:
         # branches (near a singularity a calibrated arm can have 10) get slots of their own.
         self._family_slots = ideal_solver.n_solutions
         self.n_solutions = self._family_slots if fallback is None else GENERAL_SLOTS
-        self._chain = pack_chain(robot)
-        self._reach_gap = REACH_GAP_FACTOR * deviation
+        self._params = _pack(robot, REACH_GAP_FACTOR * deviation)
         self._make_fallback = fallback
         self._fallback: Solver | None = None
 
@@ -443,12 +223,7 @@ class RefinedSolver:
         q_ideal = q.copy() if self._make_fallback is not None else q
         flags = np.ascontiguousarray(sols._flags).reshape(sols._flags.shape[0], -1, K)
         met = np.zeros(q.shape[:2], dtype=np.bool_)
-        if q.shape[0] == 1:
-            _refine_one(self._chain, self._reach_gap, T_flat[0], q[0], flags[:, 0], met[0])
-        elif q.shape[0] >= PARALLEL_MIN:
-            launch(_refine_many, self._chain, self._reach_gap, T_flat, q, flags, met)
-        else:
-            _refine_serial(self._chain, self._reach_gap, T_flat, q, flags, met)
+        _refine_many(self._params, T_flat, q, flags, met, batch_threads(q.shape[0]))
         self._compensate(T_flat, q, flags, met)
         if self._make_fallback is not None:
             q, flags = self._fall_back(T_flat, q, flags, met, q_ideal)
@@ -471,10 +246,7 @@ class RefinedSolver:
         met = np.zeros(K, dtype=np.bool_)
         q_out = np.empty((self.n_solutions, 6))
         flags_out = np.empty((flags.shape[0], self.n_solutions), dtype=np.bool_)
-        status = _refine_and_widen(
-            self._chain, self._reach_gap, FALLBACK_MOVE, T, q, q_ideal, flags, met, q_out,
-            flags_out,
-        )  # fmt: skip
+        status = _refine_and_widen(self._params, T, q, q_ideal, flags, met, q_out, flags_out)
         if status != 0:
             T_flat, met_flat = T.reshape(1, 4, 4), met.reshape(1, K)
             q_flat, flags_flat = q.reshape(1, K, 6), flags.reshape(flags.shape[0], 1, K)
@@ -510,7 +282,7 @@ class RefinedSolver:
         q_out = np.empty((n, self.n_solutions, 6))
         flags_out = np.empty((flags.shape[0], n, self.n_solutions), dtype=np.bool_)
         doubtful = np.empty(n, dtype=np.bool_)
-        _widen(q, q_ideal, flags, met, FALLBACK_MOVE, q_out, flags_out, doubtful)
+        _widen(self._params, q, q_ideal, flags, met, q_out, flags_out, doubtful)
         poses = np.flatnonzero(doubtful)
         if poses.size == 0:
             return q_out, flags_out
@@ -570,7 +342,9 @@ class RefinedSolver:
             trial = self.inner.solve(correction @ target, seed=candidates).q[rows, slots]
             ok = np.all(np.isfinite(trial), axis=-1)
             candidates[ok] = trial[ok]
-        _polish(self._chain, T, q, flags, met, poses, slots, candidates)
+        # np.nonzero's index arrays are strided views of one array: the C call takes them dense
+        poses, slots = np.ascontiguousarray(poses), np.ascontiguousarray(slots)
+        _polish(self._params, T, q, flags, met, poses, slots, candidates)
 
 
 _INDEX_MESSAGE = re.compile(r"^T at index \((\d+),\) (.*)$", re.DOTALL)
