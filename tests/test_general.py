@@ -167,17 +167,24 @@ def test_robot_ik_uses_the_general_solver_for_cobots() -> None:
 
 
 def test_batch_equals_single_calls() -> None:
+    """The batch (on every thread: 600 poses, above PARALLEL_MIN) and the one-pose C call run
+    the same C kernel: the same answers, bit for bit."""
     robot = catalog.load("yaskawa-hc10")
     solver = _solver(robot)
-    joints = np.random.default_rng(4).uniform(-np.pi, np.pi, size=(3, 1, 20, 6))
+    joints = np.random.default_rng(4).uniform(-np.pi, np.pi, size=(3, 1, 200, 6))
+    joints[0, 0, :50, 4] = 0.0  # wrist singular
     T = robot.fk(joints)
-    batch = solver.solve(T)  # 60 poses: the thread-pool path
-    assert batch.q.shape == (3, 1, 20, 16, 6)
-    for index in np.ndindex(3, 1, 20):
+    T[1, 0, :20, :3, 3] *= 3.0  # out of reach: least squares
+    T[2, 0, :20] = np.round(T[2, 0, :20], 6)  # rounded: the rotation made exact
+    batch = solver.solve(T)
+    assert batch.q.shape == (3, 1, 200, 16, 6)
+    for index in np.ndindex(3, 1, 200):
         one = solver.solve(T[index])
-        np.testing.assert_array_equal(batch.valid[index], one.valid)
-        np.testing.assert_array_equal(batch.singular[index], one.singular)
-        np.testing.assert_allclose(batch.q[index], one.q, atol=0.0, equal_nan=True)
+        np.testing.assert_array_equal(batch._flags[(slice(None), *index)], one._flags)
+        np.testing.assert_array_equal(batch.q[index], one.q)
+        assert batch.input_rotation_error[index] == one.input_rotation_error
+    assert batch.singular.any() and batch.least_squares.any()
+    assert (batch.input_rotation_error > 0.0).any()
 
 
 @pytest.mark.parametrize("where", [(5.0, 0.0, 0.5), (0.3, -2.0, 1.2)])

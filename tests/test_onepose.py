@@ -87,9 +87,12 @@ def test_c_call_equals_python_face_and_batch(name: str) -> None:
     assert any(r.input_rotation_error > 0.0 for r in results)
 
 
-@pytest.mark.parametrize("name", ["staubli-tx2-60", "ur10e", "franka-panda-j5-locked"])
+@pytest.mark.parametrize(
+    "name", ["staubli-tx2-60", "ur10e", "franka-panda-j5-locked", "fanuc-crx-10ia-l"]
+)
 def test_c_call_equals_batch_other_solvers(name: str) -> None:
-    """The C faces of the other closed forms (the reversed chain reaches its inner solver's)."""
+    """The C faces of the other closed forms (the reversed chain reaches its inner solver's) and
+    of the general solver (the CRX), whose one-pose call and batch run one C kernel."""
     rng = np.random.default_rng(3)
     robot = catalog.load(name)
     for T, seed in _poses(robot, rng)[::3]:
