@@ -81,7 +81,7 @@ _FIELDS = (
 )  # fmt: skip
 
 Arrangement = tuple[bool, int, int]
-"""(reverse, shift, var): see :func:`screwik.solvers._elimination.arrange` and ``build_system``."""
+"""(reverse, shift, var): see ``arrange`` and ``build_system`` in ``_core/elimination.h``."""
 
 ARRANGEMENTS: tuple[Arrangement, ...] = tuple(
     (reverse, shift, var) for reverse in (False, True) for shift in range(6) for var in range(3)
