@@ -289,3 +289,28 @@ def test_catalog_fk_equals_urdf_chain(name: str) -> None:
             robot.fk(q), _urdf_fk(mod.AXES, mod.ORIGINS, tool, q), atol=1e-12
         )
     assert catalog.info(name).verified
+
+
+def test_layout_header_matches_the_packed_fields() -> None:
+    """The offsets the C kernel reads (_core/layout.h, written by setup.py when the core is
+    built) are those _pack writes: a _FIELDS or chain layout edited without rebuilding fails
+    here rather than solving garbage."""
+    import re
+    from pathlib import Path
+
+    from screwik import _chain
+    from screwik.solvers import general
+    from screwik.solvers._slots import field_offsets
+
+    header = Path(general.__file__).parents[1] / "_core" / "layout.h"
+    if not header.exists():
+        pytest.skip("an installed screwik: no C sources beside it")
+    macros = dict(re.findall(r"#define (\w+) (\d+)", header.read_text()))
+    offsets, total = field_offsets(general._FIELDS)
+    want = {f"GENERAL_{name.upper()}": offset for name, offset in offsets.items()}
+    want |= {"GENERAL_N_PARAMS": total, "GENERAL_N_SOLUTIONS": general.N_SOLUTIONS}
+    want |= {"GENERAL_MAX_ARRANGEMENTS": general.MAX_ARRANGEMENTS}
+    want |= {"CHAIN_JOINT": _chain._JOINT, "CHAIN_HOME_R": _chain._HOME_R}
+    want |= {"CHAIN_HOME_P": _chain._HOME_P, "CHAIN_SCALE": _chain._SCALE}
+    want |= {"CHAIN_SIZE": _chain.CHAIN_SIZE}
+    assert {name: int(macros[name]) for name in want} == want
