@@ -167,17 +167,24 @@ def test_robot_ik_uses_the_general_solver_for_cobots() -> None:
 
 
 def test_batch_equals_single_calls() -> None:
+    """The batch (on every thread: 600 poses, above PARALLEL_MIN) and the one-pose C call run
+    the same C kernel: the same answers, bit for bit."""
     robot = catalog.load("yaskawa-hc10")
     solver = _solver(robot)
-    joints = np.random.default_rng(4).uniform(-np.pi, np.pi, size=(3, 1, 20, 6))
+    joints = np.random.default_rng(4).uniform(-np.pi, np.pi, size=(3, 1, 200, 6))
+    joints[0, 0, :50, 4] = 0.0  # wrist singular
     T = robot.fk(joints)
-    batch = solver.solve(T)  # 60 poses: the thread-pool path
-    assert batch.q.shape == (3, 1, 20, 16, 6)
-    for index in np.ndindex(3, 1, 20):
+    T[1, 0, :20, :3, 3] *= 3.0  # out of reach: least squares
+    T[2, 0, :20] = np.round(T[2, 0, :20], 6)  # rounded: the rotation made exact
+    batch = solver.solve(T)
+    assert batch.q.shape == (3, 1, 200, 16, 6)
+    for index in np.ndindex(3, 1, 200):
         one = solver.solve(T[index])
-        np.testing.assert_array_equal(batch.valid[index], one.valid)
-        np.testing.assert_array_equal(batch.singular[index], one.singular)
-        np.testing.assert_allclose(batch.q[index], one.q, atol=0.0, equal_nan=True)
+        np.testing.assert_array_equal(batch._flags[(slice(None), *index)], one._flags)
+        np.testing.assert_array_equal(batch.q[index], one.q)
+        assert batch.input_rotation_error[index] == one.input_rotation_error
+    assert batch.singular.any() and batch.least_squares.any()
+    assert (batch.input_rotation_error > 0.0).any()
 
 
 @pytest.mark.parametrize("where", [(5.0, 0.0, 0.5), (0.3, -2.0, 1.2)])
@@ -282,3 +289,28 @@ def test_catalog_fk_equals_urdf_chain(name: str) -> None:
             robot.fk(q), _urdf_fk(mod.AXES, mod.ORIGINS, tool, q), atol=1e-12
         )
     assert catalog.info(name).verified
+
+
+def test_layout_header_matches_the_packed_fields() -> None:
+    """The offsets the C kernel reads (_core/layout.h, written by setup.py when the core is
+    built) are those _pack writes: a _FIELDS or chain layout edited without rebuilding fails
+    here rather than solving garbage."""
+    import re
+    from pathlib import Path
+
+    from screwik import _chain
+    from screwik.solvers import general
+    from screwik.solvers._slots import field_offsets
+
+    header = Path(general.__file__).parents[1] / "_core" / "layout.h"
+    if not header.exists():
+        pytest.skip("an installed screwik: no C sources beside it")
+    macros = dict(re.findall(r"#define (\w+) (\d+)", header.read_text()))
+    offsets, total = field_offsets(general._FIELDS)
+    want = {f"GENERAL_{name.upper()}": offset for name, offset in offsets.items()}
+    want |= {"GENERAL_N_PARAMS": total, "GENERAL_N_SOLUTIONS": general.N_SOLUTIONS}
+    want |= {"GENERAL_MAX_ARRANGEMENTS": general.MAX_ARRANGEMENTS}
+    want |= {"CHAIN_JOINT": _chain._JOINT, "CHAIN_HOME_R": _chain._HOME_R}
+    want |= {"CHAIN_HOME_P": _chain._HOME_P, "CHAIN_SCALE": _chain._SCALE}
+    want |= {"CHAIN_SIZE": _chain.CHAIN_SIZE}
+    assert {name: int(macros[name]) for name in want} == want

@@ -5,6 +5,20 @@ from numpy.typing import NDArray
 
 def configure(cls: type, n_flags: int, messages: tuple[str, ...], /) -> None: ...
 def solve(address: int, params: Any, T: Any, K: int, seed: Any, /) -> Any: ...
+def solve_many(
+    address: int,
+    params: Any,
+    T: Any,
+    seed: Any,
+    q: Any,
+    flags: Any,
+    deviation: Any,
+    status: Any,
+    n_threads: int,
+    /,
+) -> None: ...
+
+kernels: dict[str, tuple[int, int]]
 
 # bind_chain.c: forward kinematics and Jacobians of a packed chain (screwik/_chain.py)
 def fk_one(C: NDArray[np.float64], q: NDArray[np.float64], /) -> NDArray[np.float64] | None: ...
