@@ -202,6 +202,30 @@ def test_least_sensitive_direction_is_the_last_right_singular_vector() -> None:
         assert sigma == pytest.approx(S[-1], rel=1e-6, abs=1e-7 * S[0])
 
 
+def test_refined_layout_header_matches_the_packed_fields() -> None:
+    """The offsets the C refinement reads (_core/layout.h, REFINED_*, written by setup.py) are
+    those RefinedSolver packs, and every retry step has its place (the last field)."""
+    import re
+    from pathlib import Path
+
+    from screwik.solvers import refined
+    from screwik.solvers._slots import field_offsets
+
+    header = Path(refined.__file__).parents[1] / "_core" / "layout.h"
+    if not header.exists():
+        pytest.skip("an installed screwik: no C sources beside it")
+    macros = dict(re.findall(r"#define (\w+) (\d+)", header.read_text()))
+    offsets, total = field_offsets(refined._FIELDS)
+    want = {f"REFINED_{name.upper()}": offset for name, offset in offsets.items()}
+    want["REFINED_N_PARAMS"] = total
+    assert {name: int(macros[name]) for name in want} == want
+    assert refined._FIELDS[-1] == ("retry_steps", len(refined._RETRY_STEPS))
+    solver = calibrated(catalog.load("ur5"), 1e-4, 1e-5, np.random.default_rng(1))._ik_solver
+    assert isinstance(solver, refined.RefinedSolver)
+    assert solver._params.shape == (total,)
+    np.testing.assert_array_equal(solver._params[offsets["retry_steps"] :], refined._RETRY_STEPS)
+
+
 def test_calibrated_one_pose_equals_its_batch(monkeypatch: pytest.MonkeyPatch) -> None:
     """A calibrated arm's one-pose path (refined and widened in one compiled call, compensation
     and the general solver only when that call reports a pose in doubt) gives bit for bit the

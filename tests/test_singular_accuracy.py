@@ -12,7 +12,7 @@ of 1.3e-11 rad.
 
 Why not polish those with Newton (measured while fixing issue 10): the exact solutions at θ5 =
 2e-11 have θ4 = φ or φ + π with φ fixed by the pose, and the seeded θ4 is O(1) away, along the
-direction the Jacobian is blind to; ``_chain.newton`` stalls there (its Cholesky step fails as
+direction the Jacobian is blind to; ``newton`` (chain.h) stalls there (its Cholesky step fails as
 μ = ‖e‖² ≈ 1e-22 falls below round-off). Computing θ4 from the tiny angle instead makes every
 solution exact to round-off, but at θ5 = 0 exactly θ4 then comes from round-off on 3% of the
 poses (569 of 20,000 on the GSK-RB20) instead of from the seed. The seed's determinism is worth

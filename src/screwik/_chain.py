@@ -1,8 +1,12 @@
-"""Compiled kinematics of a 6R chain in POE form: forward kinematics, space Jacobian, Newton.
+"""The packed POE chain of a 6R arm, and what is left of its numba kernels.
 
-The solvers still compiled by numba call these kernels to refine solutions on a robot's true
-model; their C counterparts (``src/screwik/_core/chain.h``, the same operations in the same
-order) serve :meth:`screwik.Robot.fk`, :meth:`~screwik.Robot.jacobian` and the C solvers.
+:func:`pack_chain` packs a robot's chain for the compiled kernels of ``src/screwik/_core/chain.h``
+(forward kinematics, the space Jacobian, damped Newton: :meth:`screwik.Robot.fk`,
+:meth:`~screwik.Robot.jacobian`, the refinement of calibrated arms and the C solvers), which
+read its layout from the constants below (setup.py writes them into ``_core/layout.h``). The numba
+kernels here are the ones the three-parallel solver, still compiled by numba, calls (the
+Levenberg–Marquardt polish of :mod:`screwik.solvers.three_parallel`): the same operations, in the
+same order, as chain.h's.
 
 A chain is packed once per robot into a flat float64 vector (:func:`pack_chain`): per joint the
 unit axis ω_i, a point p_i on it and the two vectors ω_i × p_i and ω_i × (ω_i × p_i), then the
@@ -89,18 +93,6 @@ def _home(C):
         (C[b + 6], C[b + 7], C[b + 8]),
     )
     return R, (C[_HOME_P], C[_HOME_P + 1], C[_HOME_P + 2])
-
-
-@_jit
-def fk_tuple(C, q):
-    """T_base_tool(q) as (R, p): Mat3 and Vec3. ``q`` is any indexable of 6 angles."""
-    R_acc, p_acc = _joint(C, 0, math.cos(q[0]), math.sin(q[0]))
-    for i in range(1, 6):
-        R_i, t_i = _joint(C, i, math.cos(q[i]), math.sin(q[i]))
-        p_acc = v3.add(p_acc, v3.mat_vec(R_acc, t_i))
-        R_acc = v3.mat_mul(R_acc, R_i)
-    R_home, p_home = _home(C)
-    return v3.mat_mul(R_acc, R_home), v3.add(v3.mat_vec(R_acc, p_home), p_acc)
 
 
 @_jit
@@ -206,51 +198,3 @@ def cholesky_solve6(A, dq):
             acc -= A[k, r] * dq[k]
         dq[r] = acc / A[r, r]
     return True
-
-
-@_jit
-def newton(C, R_target, p_target, q, max_iter, J, A, e, dq, patience=3):
-    """Refine the joints ``q`` (6,) in place towards T_base_tool(q) = (R_target, p_target).
-
-    Damped Newton (Levenberg–Marquardt with μ = ‖e‖², which keeps quadratic convergence at
-    singular but consistent configurations) on the space twist error
-    e = [(p_t − p − ω × p) / L, ω], ω the rotation vector of R_t Rᵀ and L the length scale;
-    J, A, e, dq are workspaces ((6, 6), (6, 7), (6,), (6,)). Stops when the residual is at
-    round-off, or when ``patience`` steps in a row fail to halve it while it is still large (out
-    of reach; close to a solution a slow, singular convergence goes on to ``max_iter``; a large
-    ``patience`` lets a start far from a singular solution creep in, linearly).
-    Returns (position error / L, rotation error) at the final q.
-    """
-    L = C[_SCALE]
-    R, p = fk_and_jacobian(C, q, J)
-    pos_err, rot_err = pose_residual(C, R_target, p_target, R, p)
-    best = max(pos_err, rot_err)
-    stalled = 0
-    for _ in range(max_iter):
-        if best <= 1e-15:
-            break
-        w = rotation_error(R_target, R)
-        v = v3.sub(v3.sub(p_target, p), v3.cross(w, p))
-        for r in range(3):
-            e[r] = v[r] / L
-            e[r + 3] = w[r]
-            for c in range(6):
-                J[r, c] /= L
-        norm2 = 0.0
-        for r in range(6):
-            norm2 += e[r] * e[r]
-        if not _solve_damped(J, e, norm2, dq, A):
-            break
-        for k in range(6):
-            q[k] += dq[k]
-        R, p = fk_and_jacobian(C, q, J)
-        pos_err, rot_err = pose_residual(C, R_target, p_target, R, p)
-        now = max(pos_err, rot_err)
-        if now > 0.5 * best:  # not converging quadratically: at round-off, or out of reach
-            stalled += 1
-            if best < 1e-13 or (stalled >= patience and best > 1e-8):
-                break
-        else:
-            stalled = 0
-        best = min(best, now)
-    return pos_err, rot_err
