@@ -86,7 +86,8 @@ typedef struct {
     double *out;
 } chain_job;
 
-static void
+/* flatten: fk_tuple and write_pose inlined into the loop (R and p stay in registers). */
+__attribute__((flatten)) static void
 fk_range(void *ctx, intptr_t start, intptr_t stop)
 {
     chain_job *job = (chain_job *)ctx;
@@ -98,7 +99,7 @@ fk_range(void *ctx, intptr_t start, intptr_t stop)
     }
 }
 
-static void
+__attribute__((flatten)) static void
 jacobian_range(void *ctx, intptr_t start, intptr_t stop)
 {
     chain_job *job = (chain_job *)ctx;
