@@ -707,29 +707,36 @@ def test_within_limits(name: str) -> None:
     assert 0 < fits.sum() < sol.valid.sum()  # the limits do cut some branches
 
 
-def test_kernels_see_one_array_type_whatever_the_input_layout() -> None:
-    """Read-only, Fortran-ordered and strided inputs are normalised before the kernels, so numba
-    compiles each kernel once (a new specialisation costs ~6 s on first use)."""
-    from screwik.solvers import offset_wrist as ow
+def test_every_input_layout_is_solved_by_the_one_c_kernel() -> None:
+    """Read-only, Fortran-ordered and strided poses and seeds, one pose or a batch, are
+    normalised before the compiled kernel: the C kernel "offset_wrist" serves them all (no
+    per-layout compilation), and each gives bit for bit the answer of C-contiguous input, one pose
+    equal to its row of the batch. θ5 = 0 on the first pose, so that the seed is read."""
+    from screwik.solvers import _base
 
     robot = catalog.load("gsk-rb20")
-    T = robot.fk(np.zeros(6))
+    solver = robot._ik_solver
+    address = _base.core_kernel("offset_wrist")
+    assert solver._core_address == address and solver._one_address == address
+    joints = np.array([[0.3, -0.4, 0.5, 1.1, 0.0, -0.2], [0.1, 0.2, -0.3, 0.4, 0.5, 0.6]])
+    batch = np.ascontiguousarray(robot.fk(np.vstack([joints, joints[:1]])))
+    seeds = np.array([[0.0, 0.0, 0.0, 0.7, 0.0, 0.0]] * 3)
+    reference = robot.ik(batch, seed=seeds)
+    T, seed = batch[0], seeds[0]
     read_only = T.copy()
     read_only.setflags(write=False)
-    batch = robot.fk(np.zeros((3, 6)))
     for pose in (T, read_only, np.asfortranarray(T)):
-        for seed in (None, np.zeros(6), np.zeros(12)[::2]):
-            assert robot.ik(pose, seed=seed).n_exact.sum() > 0
+        for s in (seed, np.repeat(seed, 2)[::2]):
+            one = robot.ik(pose, seed=s)
+            np.testing.assert_array_equal(one.q, reference.q[0])
+            np.testing.assert_array_equal(one._flags, reference._flags[:, 0])
+    strided_seeds = np.repeat(seeds, 2, axis=1)[:, ::2]
     for poses in (batch, np.asfortranarray(batch), np.swapaxes(batch, -1, -2).swapaxes(-1, -2)):
-        for seeds in (None, np.zeros(6), np.zeros((3, 12))[:, ::2]):
-            assert robot.ik(poses, seed=seeds).q.shape == (3, 8, 6)
-    # The one-pose kernel: compiled once for its C face (T C-contiguous), or loaded from numba's
-    # cache with it (0); the Python face's own entry (T of layout "A", which tests/test_onepose.py
-    # compiles on purpose) was never needed here.
-    assert len([s for s in ow._solve_one.signatures if s[1].layout == "C"]) <= 1
-    assert robot._ik_solver._one_direct is None
-    assert len(ow._solve_serial.signatures) == 1
-    assert len(ow._solve_many.signatures) <= 1
+        for s in (seeds, strided_seeds, seed):
+            got = robot.ik(poses, seed=s)
+            np.testing.assert_array_equal(got.q, reference.q)
+            np.testing.assert_array_equal(got._flags, reference._flags)
+    assert not np.array_equal(robot.ik(T).q, reference.q[0], equal_nan=True)  # the seed is read
 
 
 def test_one_pose_of_any_layout_gives_the_same_answer() -> None:

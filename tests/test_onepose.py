@@ -41,6 +41,18 @@ def _poses(robot, rng: np.random.Generator) -> list[tuple[np.ndarray, np.ndarray
     return [(p, None) for p in poses] + [(p, s) for p, s in zip(poses, seeds, strict=True)]
 
 
+def _python_face(name: str):
+    """solve(T, seed) by the Python face of the arm's solver, without the C call: for a family
+    still in numba, its numba one-pose kernel (as without the extension); for a family of the C
+    core, which has no other kernel, the Python face's conversion of a pose and seed given as
+    lists, then the C kernel (the reference is then the batch, below)."""
+    solver = catalog.load(name)._ik_solver
+    if solver._core_address is None:
+        solver._one_address = 0  # as without the extension
+        return solver.solve
+    return lambda T, seed: solver.solve(T.tolist(), None if seed is None else seed.tolist())
+
+
 def _same(a, b) -> bool:
     return (
         np.array_equal(a.q, b.q, equal_nan=True)
@@ -65,14 +77,13 @@ def test_the_extension_is_built() -> None:
 def test_c_call_equals_python_face_and_batch(name: str) -> None:
     rng = np.random.default_rng(7)
     robot = catalog.load(name)
-    python_face = catalog.load(name)._ik_solver
-    python_face._one_address = 0  # as without the extension
+    python_face = _python_face(name)
     cases = _poses(robot, rng)
     checked = 0
     for T, seed in cases:
         c_call = robot.ik(T, seed)
         assert robot._ik_solver._one_address, "the C call did not serve"
-        face = python_face.solve(T, seed)
+        face = python_face(T, seed)
         batch = robot.ik(T[None], None if seed is None else seed[None])
         assert _same(c_call, face), (T, seed)
         assert np.array_equal(c_call.q, batch.q[0], equal_nan=True)
@@ -80,6 +91,15 @@ def test_c_call_equals_python_face_and_batch(name: str) -> None:
         assert c_call.input_rotation_error == batch.input_rotation_error[0]
         checked += 1
     assert checked == len(cases)
+    # And in one batch large enough for the threads of the batch driver (PARALLEL_MIN).
+    repeats = -(-_base.PARALLEL_MIN // len(cases))
+    poses = np.stack([T for T, _ in cases] * repeats)
+    seeds = np.stack([np.zeros(6) if s is None else s for _, s in cases] * repeats)
+    many = robot.ik(poses, seeds)
+    for i, (T, seed) in enumerate(cases * repeats):
+        one = robot.ik(T, seed)
+        assert np.array_equal(one.q, many.q[i], equal_nan=True)
+        assert np.array_equal(one._flags, many._flags[:, i])
     # The cases reach what they are meant to: singular, least-squares and rounded poses.
     results = [robot.ik(T, seed) for T, seed in cases]
     assert any(r.singular.any() for r in results)
@@ -184,13 +204,18 @@ def test_refused_poses_get_the_python_message(change, message: str) -> None:
     robot = catalog.load("gsk-rb20")
     T = robot.fk(np.full(6, 0.2))
     change(T)
-    python_face = catalog.load("gsk-rb20")._ik_solver
-    python_face._one_address = 0
     with pytest.raises(ValueError, match=message) as c_error:
         robot.ik(T)
-    with pytest.raises(ValueError) as face_error:
-        python_face.solve(T)
-    assert str(c_error.value) == str(face_error.value)
+    if robot._ik_solver._core_address is None:
+        python_face = catalog.load("gsk-rb20")._ik_solver
+        python_face._one_address = 0
+        with pytest.raises(ValueError) as face_error:
+            python_face.solve(T)
+        assert str(c_error.value) == str(face_error.value)
+    # The Python face's message of the batch, which the C core's driver reports as a status.
+    with pytest.raises(ValueError) as batch_error:
+        robot.ik(T[None])
+    assert str(batch_error.value) == str(c_error.value).replace("T ", "T at index (0,) ", 1)
 
 
 def test_misuse_of_the_c_function_is_an_error() -> None:

@@ -50,40 +50,26 @@ Two θ1 branches that reach the same minimum are one: the one that moved there i
 or folded, so it is flagged singular too.
 
 Every angle is carried as (cos θ, sin θ) from the subproblems to the end; the angles themselves
-are computed once per call by the vectorised :func:`screwik._vec3.atan2`.
+are computed once per pose, at the end. The kernel is C (``src/screwik/_core/offset_wrist.c``,
+with the subproblems of ``subproblems.h`` and the wrist of ``wrist.h``); this module extracts and
+packs the robot's geometry.
 """
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
 import numpy as np
-from numba import njit, prange
 from numpy.typing import NDArray
 
 from .. import _vec3 as v3
-from .._target import OK, read_target
 from ..families import Family, common_point, point_line_distance, require
-from ..subproblems import sp1_kernel, sp3_setup, sp3_solve, sp4_kernel
+from ..subproblems import sp3_setup
 from ..tolerances import SINGULAR_RTOL, SOLVE_RTOL
-from ._base import Kernels, KernelSolver
-from ._slots import (
-    c_arrays,
-    clear_slots,
-    close_slots,
-    field_offsets,
-    free_root,
-    open_slots,
-    pack_fields,
-    seed_row,
-    turned,
-    vec,
-    vec6,
-    write_slot,
-)
-from ._wrist import orthogonal_sign, spherical_wrist
+from ._base import KernelSolver
+from ._slots import field_offsets, pack_fields
+from ._wrist import orthogonal_sign
 
 if TYPE_CHECKING:
     from ..robot import Robot
@@ -102,7 +88,7 @@ _FIELDS = (
     ("elbow_sp3", 6),
 )  # fmt: skip
 _OFFSET = field_offsets(_FIELDS)[0]
-# The kernel reads the fields at these module constants (numba compiles them in), in _FIELDS order.
+# The fields' offsets, in _FIELDS order (the C kernel reads the same, from offset_wrist_fields.h).
 (
     W1, Q1, W2, W3, OFFSET, Q2S, Q3S, Q12, CS, C_TOOL, W6_TOOL, X6_TOOL, W4, W5, W6, X6,
     D_LAT, D12, REACH, OFFSET_LEN, TOL_LEN, SING_LEN, TOL_UNIT, SING_UNIT, LENGTH_SCALE, W1XW2,
@@ -224,304 +210,9 @@ class OffsetWristGeometry:
 
 
 # --------------------------------------------------------------------------------------------
-# The compiled kernel: one pose, all 8 solutions.
-# --------------------------------------------------------------------------------------------
-
-_jit = njit(cache=True, nogil=True, error_model="numpy")
-# Called in the hot path at several sites: inlined by LLVM (forceinline) rather than called,
-# which passes its tuples through memory (measured: 0.03 µs a pose).
-_inline = njit(cache=True, nogil=True, error_model="numpy", forceinline=True)
-
-
-@_inline
-def _elbow(P, root1, p_wrist):
-    """Steps 2 and 3 for the θ1 root (cos, sin): (p′, root_a, root_b, ls, infinite, margin).
-
-    p′ = p_w − rot(ω1, θ1) o is the target without the shoulder offset; θ3 by sp3 about axis 3:
-    ‖e3′ c′ − q12‖ = δ. The arm's wrist centre keeps its lateral offset from q12,
-    d12 = ω2ᵀ(c′ − q12) (= d when axis 1 ⟂ axis 2), so δ is the target's in-plane distance with
-    that offset: √(‖p′ − q12‖² − t² + d12²), t the target's lateral component (= d12 when θ1 is
-    exact).
-    """
-    c1, s1 = root1
-    w1, w2, q12 = vec(P, W1), vec(P, W2), vec(P, Q12)
-    p_shift = v3.sub(p_wrist, v3.rotate(w1, c1, s1, vec(P, OFFSET)))
-    to_target = v3.sub(p_shift, q12)
-    lateral = v3.dot(v3.rotate(w1, c1, s1, w2), to_target)
-    d12 = P[D12]
-    delta = math.sqrt(max(v3.dot(to_target, to_target) - lateral * lateral + d12 * d12, 0.0))
-    # sp3 with p = c′ − q3′, q = q12 − q3′ about ω3, constants of the robot (packed set-up).
-    root_a, root_b, ls3, free3, margin3 = sp3_solve(vec6(P, ELBOW_SP3), delta, P[TOL_LEN])
-    return p_shift, root_a, root_b, ls3, free3, margin3
-
-
-@_jit
-def _gap(k, d12, rho_min, rho_max, theta):
-    """(f, f′) at θ1 = theta: f(θ1) the squared distance from the target wrist centre to the
-    nearest wrist centre the arm reaches with joint 1 at θ1.
-
-    With joint 1 fixed, the arm reaches the wrist centres at the lateral coordinate d12 (along
-    rot(ω1, θ1) ω2, from q12) whose in-plane distance from the shifted axis 2 lies in
-    [rho_min, rho_max] (folded to stretched). With u = p_w − q12, the target's lateral coordinate
-    is t(θ1) = uᵀ rot(ω1, θ1) ω2 and its squared distance from q12 after the translation
-    transform n(θ1) = ‖u − rot(ω1, θ1) o‖², both a cos θ1 + b sin θ1 + c (``k`` holds
-    a_t, b_t, c_t, a_n, b_n, c_n); its in-plane distance is ρ = √(n − t²), and
-
-        f(θ1) = (t − d12)² + e², e = ρ − clamp(ρ, rho_min, rho_max).
-    """
-    c, s = math.cos(theta), math.sin(theta)
-    t = k[0] * c + k[1] * s + k[2]
-    dt = k[1] * c - k[0] * s
-    n = k[3] * c + k[4] * s + k[5]
-    dn = k[4] * c - k[3] * s
-    rho = math.sqrt(max(n - t * t, 0.0))
-    e = rho - min(max(rho, rho_min), rho_max)
-    de = 0.0
-    if e != 0.0 and rho > 0.0:
-        de = (dn - 2.0 * t * dt) / (2.0 * rho)
-    f = (t - d12) * (t - d12) + e * e
-    return f, 2.0 * ((t - d12) * dt + e * de)
-
-
-# Bracketing steps of _closest_shoulder (radians): the first, then doubling up to half a turn.
-_FIRST_STEP = 1.0 / 32.0
-# Secant-bisection steps at most (superlinear: about 10 are taken).
-_MAX_SECANT = 64
-# Two θ1 closer than this (radians) after the search are one branch (the minima the search
-# converges to are resolved to ~1e-12; distinct ones are far apart).
-_SAME_SHOULDER = 1e-7
-
-
-@_jit
-def _closest_shoulder(P, p_wrist, root1):
-    """The θ1 root (cos, sin) of the nearest local minimum of :func:`_gap` from ``root1``, and
-    whether it moved.
-
-    Downhill steps from θ1 (1/32 rad, doubling, at most half a turn) until f′ changes sign, then
-    f′ = 0 by the Illinois variant of regula falsi inside that bracket (a bisection step when it
-    stalls): a safeguarded, superlinear 1-D search.
-    """
-    w1, w2, o = vec(P, W1), vec(P, W2), vec(P, OFFSET)
-    u = v3.sub(p_wrist, vec(P, Q12))
-    u1 = v3.dot(u, w1) * P[COS12]
-    k = (
-        v3.dot(u, w2) - u1, v3.dot(u, vec(P, W1XW2)), u1,
-        -2.0 * v3.dot(u, o), -2.0 * v3.dot(u, vec(P, W1XO)), v3.dot(u, u) + v3.dot(o, o),
-    )  # fmt: skip
-    d12, rho_min, rho_max = P[D12], P[RHO_MIN], P[RHO_MAX]
-    theta0 = math.atan2(root1[1], root1[0])
-    _, g0 = _gap(k, d12, rho_min, rho_max, theta0)
-    if g0 == 0.0:
-        return root1, False
-    direction = -1.0 if g0 > 0.0 else 1.0
-    a, ga = theta0, g0
-    step = _FIRST_STEP
-    travelled = 0.0
-    b, gb = a, ga
-    while travelled < math.pi:
-        b = a + direction * step
-        _, gb = _gap(k, d12, rho_min, rho_max, b)
-        if (gb > 0.0) != (ga > 0.0) or gb == 0.0:
-            break
-        a, ga = b, gb
-        travelled += step
-        step *= 2.0
-    else:  # f falls for half a turn (it cannot for a whole one): the last point
-        return (math.cos(a), math.sin(a)), True
-    # Illinois: f′(a), f′(b) of opposite signs; the end that stays twice in a row has its f′
-    # halved, which keeps both ends moving (superlinear convergence).
-    side = 0
-    m = b
-    for _ in range(_MAX_SECANT):
-        m = (a * gb - b * ga) / (gb - ga)
-        if not (min(a, b) < m < max(a, b)):  # round-off at the end: bisect
-            m = 0.5 * (a + b)
-        _, gm = _gap(k, d12, rho_min, rho_max, m)
-        if gm == 0.0:
-            break
-        if (gm > 0.0) == (gb > 0.0):
-            b, gb = m, gm
-            if side == -1:
-                ga *= 0.5
-            side = -1
-        else:
-            a, ga = m, gm
-            if side == 1:
-                gb *= 0.5
-            side = 1
-        if abs(b - a) <= 4e-16 * (1.0 + abs(m)):
-            break
-    return (math.cos(m), math.sin(m)), True
-
-
-@_jit
-def _same_root(root_a, root_b):
-    """The two angles (cos, sin) are within _SAME_SHOULDER of each other."""
-    sin_diff = root_a[1] * root_b[0] - root_a[0] * root_b[1]
-    cos_diff = root_a[0] * root_b[0] + root_a[1] * root_b[1]
-    return cos_diff > 0.0 and abs(sin_diff) < _SAME_SHOULDER
-
-
-@_jit
-def _solve_pose(P, R_T, p_T, seed, cosines, sines, flags):
-    """Fill cos θ, sin θ (8, 6) and flags (4, 8) for the target rotation R_T (a rotation, as
-    :func:`screwik._target.read_target` returns it) and position p_T.
-
-    Missing branches get NaN; the caller turns (cos, sin) into angles.
-    """
-    open_slots(flags)
-
-    w1, q1, w2, w3 = vec(P, W1), vec(P, Q1), vec(P, W2), vec(P, W3)
-    q2s, q3s, q12, cs = vec(P, Q2S), vec(P, Q3S), vec(P, Q12), vec(P, CS)
-    w4, w5, w6, x6 = vec(P, W4), vec(P, W5), vec(P, W6), vec(P, X6)
-    tol_len, sing_len = P[TOL_LEN], P[SING_LEN]
-    tol_unit, sing_unit, sign46 = P[TOL_UNIT], P[SING_UNIT], P[SIGN46]
-    sign3 = 1.0 if v3.dot(w2, w3) > 0.0 else -1.0  # axes 2, 3 parallel or antiparallel
-    # The wrist needs R_target = R_T R_Mᵀ = R1 ⋯ R6 only through R_target ω6 and R_target x6.
-    # R_Mᵀ ω6 and R_Mᵀ x6 are constants of the robot (tool frame), packed as W6_TOOL, X6_TOOL.
-    target_w6 = v3.mat_vec(R_T, vec(P, W6_TOOL))
-    target_x6 = v3.mat_vec(R_T, vec(P, X6_TOOL))
-
-    # 1. θ1 from the wrist centre: ω2ᵀ rot(ω1, −θ1)(p_w − q1) = lateral offset (sp4 in −θ1).
-    p_wrist = v3.add(v3.mat_vec(R_T, vec(P, C_TOOL)), p_T)
-    d_lat = P[D_LAT]
-    distance = v3.norm(v3.sub(p_wrist, q12))
-    d_aim = d_lat
-    if distance - P[OFFSET_LEN] > P[REACH]:
-        # Surely out of reach, whatever θ1: the closest wrist centre lies on the line from q12
-        # to the target, so aim the lateral equation at that line's lateral component (exact
-        # without a shoulder offset, close with one); the arm stretches and SP3 flags least
-        # squares.
-        d_aim = d_lat * distance / P[REACH]
-    neg_a, neg_b, ls1, free1, margin1 = sp4_kernel(w2, v3.sub(p_wrist, q1), w1, d_aim, tol_len)
-    root_a, root_b = (neg_a[0], -neg_a[1]), (neg_b[0], -neg_b[1])  # θ1 = −(the sp4's angle)
-    if free1:  # wrist centre on axis 1: θ1 is free
-        root_a = free_root(seed[0])
-        root_b = turned(root_a)
-    sing1 = free1 or margin1 < sing_len
-
-    # 2.-3. The elbow of each θ1 root (the translation transform, then sp3). A branch that cannot
-    # reach the wrist centre moves θ1 to the nearest minimum of its distance (_closest_shoulder).
-    elbow_a = _elbow(P, root_a, p_wrist)
-    elbow_b = _elbow(P, root_b, p_wrist)
-    moved_a = moved_b = False
-    if not free1 and (ls1 or elbow_a[3]):
-        root_a, moved_a = _closest_shoulder(P, p_wrist, root_a)
-        elbow_a = _elbow(P, root_a, p_wrist)
-    if not (free1 or ls1) and elbow_b[3]:
-        root_b, moved_b = _closest_shoulder(P, p_wrist, root_b)
-        elbow_b = _elbow(P, root_b, p_wrist)
-    # Two θ1 that met are one branch: drop the one that moved (the second when both did).
-    exists = (True, not ls1)
-    if not ls1 and (moved_a or moved_b) and _same_root(root_a, root_b):
-        exists = (not moved_a or moved_b, moved_a and not moved_b)
-    shoulder = (root_a, root_b)
-    elbows = (elbow_a, elbow_b)
-    moved = (moved_a, moved_b)
-
-    for i in range(2):
-        if not exists[i]:
-            continue
-        root1 = shoulder[i]
-        c1, s1 = root1
-        p_shift, elbow_root_a, elbow_root_b, ls3, free3, margin3 = elbows[i]
-        elbow = (elbow_root_a, elbow_root_b)
-        sing3 = free3 or margin3 < sing_len
-        ls_arm = ls1 or ls3 or moved[i]
-        # Undo joint 1 (R1ᵀ): the wrist centre's target and the wrist's two target vectors.
-        y = v3.add(q1, v3.rotate(w1, c1, -s1, v3.sub(p_shift, q1)))
-        w6_after1 = v3.rotate(w1, c1, -s1, target_w6)
-        x6_after1 = v3.rotate(w1, c1, -s1, target_x6)
-        for j in range(1 if ls3 else 2):
-            root3 = elbow[j]
-            c3, s3 = root3
-            # 4. θ2 by sp1 about axis 2: e2′ (e3′ c′) = e1⁻¹ p′.
-            x = v3.add(q3s, v3.rotate(w3, c3, s3, v3.sub(cs, q3s)))
-            root2, ls2, free2 = sp1_kernel(v3.sub(x, q2s), v3.sub(y, q2s), w2, tol_len)
-            if free2:  # wrist centre on axis 2: θ2 is free
-                root2 = free_root(seed[1])
-            c2, s2 = root2
-            # R2 R3 = rot(ω2, θ2 ± θ3): undo both at once (angle-sum formulas, no sin/cos).
-            c23 = c2 * c3 - sign3 * s2 * s3
-            s23 = s2 * c3 + sign3 * c2 * s3
-            target6 = v3.rotate(w2, c23, -s23, w6_after1)  # R_w ω6, R_w = (R1 R2 R3)ᵀ R_target
-            target_x = v3.rotate(w2, c23, -s23, x6_after1)  # R_w x6
-            # 5.-6. The wrist: θ4, θ5 by sp2 (rot(ω4, θ4) rot(ω5, θ5) ω6 = R_w ω6), then θ6
-            # by sp1 (rot(ω6, θ6) x6 = R5ᵀ R4ᵀ R_w x6), in the shared spherical-wrist kernel.
-            n_wrist, wrists, ls_w, sing_w = spherical_wrist(
-                w4, w5, w6, x6, target6, target_x, seed[3], tol_unit, sing_unit, sign46
-            )
-            for k in range(n_wrist):
-                root4, root5, root6 = wrists[k]
-                write_slot(
-                    cosines, sines, flags, 4 * i + 2 * j + k,
-                    (root1, root2, root3, root4, root5, root6),
-                    ls_arm or ls2 or ls_w[k],
-                    sing1 or sing3 or free2 or sing_w,
-                )  # fmt: skip
-    close_slots(cosines, sines, flags)
-
-
-@_jit
-def _solve_one(P, T, q, flags):
-    """One pose T (4, 4): q (8, 6) holds the seed in its first row and receives the angles;
-    returns the input rotation error, or −status when T is refused (the calling convention of
-    :mod:`screwik.solvers._base`)."""
-    seed = seed_row(q)
-    status, R_T, p_T, deviation = read_target(T, P[LENGTH_SCALE])
-    if status != OK:
-        return -float(status)
-    sines = np.empty((N_SOLUTIONS, 6))
-    _solve_pose(P, R_T, p_T, seed, q, sines, flags)
-    v3.angles_from_cos_sin(q.reshape(-1), sines.reshape(-1))
-    return deviation
-
-
-def _solve_one_c(P, n, T, q, flags):
-    """:func:`_solve_one` with C arguments (pointers): compiled as a C function on first use
-    (:func:`~screwik.solvers._base.c_entry`), the kernel a one-pose call reaches from Python."""
-    return _solve_one(*c_arrays(P, n, T, q, flags, N_SOLUTIONS))
-
-
-_CHUNK = 256  # poses per task: the angle pass of a chunk runs vectorised, in cache
-
-
-@_jit
-def _solve_block(P, T, seed, q, flags, deviation, status, start, stop):
-    """Poses start..stop of T (n, 4, 4); q (n, 8, 6) receives the angles."""
-    seed_stride = 1 if seed.shape[0] > 1 else 0  # one seed per pose, or one for all
-    sines = np.empty((stop - start, N_SOLUTIONS, 6))
-    for m in range(start, stop):
-        code, R_T, p_T, deviation[m] = read_target(T[m], P[LENGTH_SCALE])
-        status[m] = code
-        if code != OK:
-            clear_slots(q[m], sines[m - start], flags[:, m])
-            continue
-        _solve_pose(P, R_T, p_T, seed[m * seed_stride], q[m], sines[m - start], flags[:, m])
-    v3.angles_from_cos_sin(q[start:stop].reshape(-1), sines.reshape(-1))
-
-
-@njit(cache=True, nogil=True, parallel=True, error_model="numpy")
-def _solve_many(P, T, seed, q, flags, deviation, status):
-    """Poses T (n, 4, 4) in parallel chunks of ``_CHUNK``."""
-    n = T.shape[0]
-    for chunk in prange((n + _CHUNK - 1) // _CHUNK):
-        start = chunk * _CHUNK
-        _solve_block(P, T, seed, q, flags, deviation, status, start, min(start + _CHUNK, n))
-
-
-@_jit
-def _solve_serial(P, T, seed, q, flags, deviation, status):
-    """Poses T (n, 4, 4) on the calling thread (small batches: no thread pool to wake)."""
-    n = T.shape[0]
-    for start in range(0, n, _CHUNK):
-        _solve_block(P, T, seed, q, flags, deviation, status, start, min(start + _CHUNK, n))
-
-
-KERNELS = Kernels(_solve_one, _solve_many, _solve_serial, _solve_one_c)
-
-# --------------------------------------------------------------------------------------------
-# The Python face.
+# The Python face. The kernel (one pose, all 8 solutions) is C: src/screwik/_core/offset_wrist.c,
+# registered as "offset_wrist"; it reads P at the offsets of _FIELDS, which setup.py writes to
+# _core/offset_wrist_fields.h from the tuple above (one layout, no second copy).
 # --------------------------------------------------------------------------------------------
 
 
@@ -530,4 +221,4 @@ class OffsetWristSolver(KernelSolver):
 
     def __init__(self, robot: Robot) -> None:
         self.geometry = OffsetWristGeometry.from_robot(robot)
-        super().__init__(self.geometry.pack(), KERNELS, N_SOLUTIONS)
+        super().__init__(self.geometry.pack(), "offset_wrist", N_SOLUTIONS)
