@@ -257,9 +257,15 @@ def test_no_reference_leaked_or_lost() -> None:
     robot = catalog.load("ur5")
     T = robot.fk(np.full(6, 0.4))
     result = robot.ik(T)
-    python_face = catalog.load("ur5")._ik_solver
-    python_face._one_address = 0
-    face = python_face.solve(T)
+    if robot._ik_solver._core_address is None:
+        python_face = catalog.load("ur5")._ik_solver
+        python_face._one_address = 0
+        face = python_face.solve(T)
+    else:  # no Python face: a result built as it builds one (a new instance, fresh arrays)
+        face = object.__new__(type(result))
+        face.q = np.empty((8, 6))
+        face._flags = np.empty((result._flags.shape), dtype=np.bool_)
+        face._deviation = float(np.float64(result._deviation))
     # The same counts as the result the Python face builds: held by the result alone.
     assert sys.getrefcount(result.q) == sys.getrefcount(face.q)
     assert sys.getrefcount(result._flags) == sys.getrefcount(face._flags)

@@ -3,8 +3,10 @@
 #include "kernels.h"
 
 double sk_offset_wrist(const double *P, intptr_t n, const double *T, double *q, bool *flags);
+double sk_ur_type(const double *P, intptr_t n, const double *T, double *q, bool *flags);
 
 const kernel_entry SCREWIK_KERNELS[] = {
     {"offset_wrist", sk_offset_wrist, 8},
+    {"ur_type", sk_ur_type, 8},
     {NULL, NULL, 0},
 };

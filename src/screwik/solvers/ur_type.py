@@ -77,7 +77,8 @@ at, the elbow stretches or folds toward p4, and the lateral mismatch stays. A le
 elbow is stretched or folded, so it is flagged singular too.
 
 Every angle is carried as (cos θ, sin θ) from the subproblems to the end; the angles themselves
-are computed once per call by the vectorised :func:`screwik._vec3.atan2`.
+are computed once per pose, at the end. The kernel is C (``src/screwik/_core/ur_type.c``, with
+the subproblems of ``subproblems.h``); this module extracts and packs the robot's geometry.
 """
 
 from __future__ import annotations
@@ -86,28 +87,12 @@ from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
 import numpy as np
-from numba import njit, prange
 from numpy.typing import NDArray
 
-from .. import _vec3 as v3
-from .._target import OK, read_target
 from ..families import Family, common_point, require
-from ..subproblems import sp1_kernel, sp2_kernel, sp3_kernel, sp4_kernel
 from ..tolerances import SINGULAR_RTOL, SOLVE_RTOL
-from ._base import Kernels, KernelSolver
-from ._slots import (
-    c_arrays,
-    clear_slots,
-    close_slots,
-    field_offsets,
-    free_root,
-    open_slots,
-    pack_fields,
-    seed_row,
-    turned,
-    vec,
-    write_slot,
-)
+from ._base import KernelSolver
+from ._slots import field_offsets, pack_fields
 
 if TYPE_CHECKING:
     from ..robot import Robot
@@ -125,7 +110,7 @@ _FIELDS = (
     ("sing_unit", 1), ("length_scale", 1),
 )  # fmt: skip
 _OFFSET = field_offsets(_FIELDS)[0]
-# The kernel reads the fields at these module constants (numba compiles them in), in _FIELDS order.
+# The fields' offsets, in _FIELDS order (the C kernel reads the same, from ur_type_fields.h).
 (
     W1, Q1, W2, W3, W5, W6, X6, R2, R3_R2, R4_R3, R2_R3, C_R4, C_TOOL, W6_TOOL, X6_TOOL, D_LAT,
     ELBOW_MIN, ELBOW_MAX, SIGN3, SIGN4, TOL_LEN, SING_LEN, TOL_UNIT, SING_UNIT, LENGTH_SCALE,
@@ -223,190 +208,9 @@ class URTypeGeometry:
 
 
 # --------------------------------------------------------------------------------------------
-# The compiled kernel: one pose, all 8 solutions.
-# --------------------------------------------------------------------------------------------
-
-_jit = njit(cache=True, nogil=True, error_model="numpy")
-
-
-@_jit
-def _reachable_phi(P, root_phi, to_y):
-    """At the wrist singularity: φ itself if the elbow reaches p4(φ), else the nearest φ at which
-    it does (p4 on the elbow's stretched or folded circle: sp3 about axis 2).
-
-    ``to_y`` = y − r2. p4 − r2 = (y − r2) − rot(ω2, φ)(c − r4), so its in-plane distance from
-    axis 2 is ‖rot(ω2, φ) u′ − w′‖ (u′, w′ the in-plane parts of c − r4 and y − r2).
-    """
-    w2, c_r4 = vec(P, W2), vec(P, C_R4)
-    lo, hi, tol_len = P[ELBOW_MIN], P[ELBOW_MAX], P[TOL_LEN]
-    u = v3.reject(c_r4, w2)
-    w = v3.reject(to_y, w2)
-    distance = v3.norm(v3.sub(v3.rotate(w2, root_phi[0], root_phi[1], u), w))
-    if lo - tol_len <= distance <= hi + tol_len:
-        return root_phi
-    bound = hi if distance > hi else lo
-    phi_a, phi_b, _, free, _ = sp3_kernel(u, w, w2, bound, tol_len)
-    if free:  # c on axis 4: p4 does not depend on φ
-        return root_phi
-    near_a = phi_a[0] * root_phi[0] + phi_a[1] * root_phi[1]  # cos(φa − φ)
-    near_b = phi_b[0] * root_phi[0] + phi_b[1] * root_phi[1]
-    return phi_a if near_a >= near_b else phi_b
-
-
-@_jit
-def _solve_pose(P, R_T, p_T, seed, cosines, sines, flags):
-    """Fill cos θ, sin θ (8, 6) and flags (4, 8) for the target rotation R_T (a rotation, as
-    :func:`screwik._target.read_target` returns it) and position p_T.
-
-    Missing branches get NaN; the caller turns (cos, sin) into angles.
-    """
-    open_slots(flags)
-
-    w1, q1, w2, w3 = vec(P, W1), vec(P, Q1), vec(P, W2), vec(P, W3)
-    w5, w6, x6, r2 = vec(P, W5), vec(P, W6), vec(P, X6), vec(P, R2)
-    r3_r2, r4_r3, r2_r3, c_r4 = vec(P, R3_R2), vec(P, R4_R3), vec(P, R2_R3), vec(P, C_R4)
-    tol_len, sing_len = P[TOL_LEN], P[SING_LEN]
-    tol_unit, sing_unit = P[TOL_UNIT], P[SING_UNIT]
-    sign3, sign4 = P[SIGN3], P[SIGN4]
-    # The orientation is needed only through R_g ω6 and R_g x6, R_g = R_T R_Mᵀ: R_Mᵀ ω6 and
-    # R_Mᵀ x6 are constants of the robot (tool frame), packed as W6_TOOL, X6_TOOL.
-    target_w6 = v3.mat_vec(R_T, vec(P, W6_TOOL))
-    target_x6 = v3.mat_vec(R_T, vec(P, X6_TOOL))
-
-    # 1. θ1 from p_c, where axes 5 and 6 meet: ω2ᵀ rot(ω1, −θ1)(p_c − q1) = d (sp4 in −θ1).
-    p_c = v3.add(v3.mat_vec(R_T, vec(P, C_TOOL)), p_T)
-    neg_a, neg_b, ls1, free1, margin1 = sp4_kernel(w2, v3.sub(p_c, q1), w1, P[D_LAT], tol_len)
-    shoulder = ((neg_a[0], -neg_a[1]), (neg_b[0], -neg_b[1]))  # θ1 = −(the sp4's angle)
-    if free1:  # p_c on axis 1 and the lateral equation met whatever θ1: θ1 is free
-        shoulder = (free_root(seed[0]), turned(free_root(seed[0])))
-    sing1 = free1 or margin1 < sing_len
-
-    for i in range(1 if ls1 else 2):
-        root1 = shoulder[i]
-        c1, s1 = root1
-        # 2. Undo joint 1: where joints 2-6 must take c, and what they must do to ω6 and x6.
-        to_y = v3.sub(v3.add(q1, v3.rotate(w1, c1, -s1, v3.sub(p_c, q1))), r2)  # y − r2
-        v = v3.rotate(w1, c1, -s1, target_w6)  # R1ᵀ R_g ω6
-        x_target = v3.rotate(w1, c1, -s1, target_x6)  # R1ᵀ R_g x6
-        # 3. φ = θ2 ± θ3 ± θ4 and θ5 by sp2: rot(ω2, φ) rot(ω5, θ5) ω6 = v.
-        free_w = v3.norm(v3.reject(v, w2)) <= sing_unit
-        ls5 = False
-        # Exactness of the wrist's sp1s: treating axis 6 as exactly parallel to axes 2-4 when
-        # it is within SINGULAR_RTOL of it leaves residuals up to about that much.
-        tol_w = tol_unit + 2.0 * sing_unit if free_w else tol_unit
-        if free_w:  # axis 6 parallel to axes 2-4: only φ ± θ6 is fixed; θ5 by sp1
-            root5, ls5, _ = sp1_kernel(w6, v, w5, tol_w)
-            wrist = (((1.0, 0.0), root5), ((1.0, 0.0), root5))  # φ set per slot below
-            ls_w, margin_w = False, 0.0
-        else:
-            wrist_a, wrist_b, ls_w, _, margin_w = sp2_kernel(w6, v, w2, w5, tol_unit)
-            wrist = (wrist_a, wrist_b)
-        sing_w = free_w or margin_w < sing_unit
-        for k in range(1 if ls_w else 2):
-            root_phi, root5 = wrist[k]
-            c5, s5 = root5
-            if free_w:
-                # θ6 from the seed (+ π in slot 1), then φ by sp1:
-                # rot(ω2, φ) R5 R6 x6 = R1ᵀ R_g x6 (its ω2-components differ by at most
-                # 2 SINGULAR_RTOL: whether the wrist reaches is sp1's for θ5 above); then φ
-                # within the elbow's reach.
-                root6 = free_root(seed[5]) if k == 0 else turned(free_root(seed[5]))
-                moved_x6 = v3.rotate(w5, c5, s5, v3.rotate(w6, root6[0], root6[1], x6))
-                root_phi, _, _ = sp1_kernel(moved_x6, x_target, w2, tol_unit)
-                root_phi = _reachable_phi(P, root_phi, to_y)
-            c_phi, s_phi = root_phi
-            # 4. θ6 by sp1: rot(ω6, θ6) x6 = R5ᵀ rot(ω2, −φ) R1ᵀ R_g x6.
-            x6_target = v3.rotate(w5, c5, -s5, v3.rotate(w2, c_phi, -s_phi, x_target))
-            root6, ls6, _ = sp1_kernel(x6, x6_target, w6, tol_w)
-            # 5. θ3 by sp3: ‖e3 r4 − r2‖ = ‖p4 − r2‖ in the plane ⟂ ω2,
-            # p4 − r2 = (y − r2) − rot(ω2, φ)(c − r4).
-            to_p4 = v3.sub(to_y, v3.rotate(w2, c_phi, s_phi, c_r4))
-            delta = v3.norm(v3.reject(to_p4, w2))
-            elbow_a, elbow_b, ls3, free3, margin3 = sp3_kernel(r4_r3, r2_r3, w3, delta, tol_len)
-            elbow = (elbow_a, elbow_b)
-            sing3 = free3 or margin3 < sing_len
-            for j in range(1 if ls3 else 2):
-                root3 = elbow[j]
-                c3, s3 = root3
-                # 6. θ2 by sp1: rot(ω2, θ2)(e3 r4 − r2) = p4 − r2.
-                to_r4 = v3.add(r3_r2, v3.rotate(w3, c3, s3, r4_r3))
-                root2, ls2, free2 = sp1_kernel(to_r4, to_p4, w2, tol_len)
-                if free2:  # p4 on axis 2: θ2 is free
-                    root2 = free_root(seed[1])
-                c2, s2 = root2
-                # 7. θ4 = σ4 (φ − θ2 − σ3 θ3), by the angle-sum and -difference formulas.
-                c23 = c2 * c3 - sign3 * s2 * s3
-                s23 = s2 * c3 + sign3 * c2 * s3
-                root4 = (c_phi * c23 + s_phi * s23, sign4 * (s_phi * c23 - c_phi * s23))
-                write_slot(
-                    cosines, sines, flags, 4 * i + 2 * j + k,
-                    (root1, root2, root3, root4, root5, root6),
-                    ls1 or ls_w or ls5 or ls6 or ls3 or ls2,
-                    sing1 or sing_w or sing3 or free2,
-                )  # fmt: skip
-    close_slots(cosines, sines, flags)
-
-
-@_jit
-def _solve_one(P, T, q, flags):
-    """One pose T (4, 4): q (8, 6) holds the seed in its first row and receives the angles;
-    returns the input rotation error, or −status when T is refused (the calling convention of
-    :mod:`screwik.solvers._base`)."""
-    seed = seed_row(q)
-    status, R_T, p_T, deviation = read_target(T, P[LENGTH_SCALE])
-    if status != OK:
-        return -float(status)
-    sines = np.empty((N_SOLUTIONS, 6))
-    _solve_pose(P, R_T, p_T, seed, q, sines, flags)
-    v3.angles_from_cos_sin(q.reshape(-1), sines.reshape(-1))
-    return deviation
-
-
-def _solve_one_c(P, n, T, q, flags):
-    """:func:`_solve_one` with C arguments (pointers): compiled as a C function on first use
-    (:func:`~screwik.solvers._base.c_entry`), the kernel a one-pose call reaches from Python."""
-    return _solve_one(*c_arrays(P, n, T, q, flags, N_SOLUTIONS))
-
-
-_CHUNK = 256  # poses per task: the angle pass of a chunk runs vectorised, in cache
-
-
-@_jit
-def _solve_block(P, T, seed, q, flags, deviation, status, start, stop):
-    """Poses start..stop of T (n, 4, 4); q (n, 8, 6) receives the angles."""
-    seed_stride = 1 if seed.shape[0] > 1 else 0  # one seed per pose, or one for all
-    sines = np.empty((stop - start, N_SOLUTIONS, 6))
-    for m in range(start, stop):
-        code, R_T, p_T, deviation[m] = read_target(T[m], P[LENGTH_SCALE])
-        status[m] = code
-        if code != OK:
-            clear_slots(q[m], sines[m - start], flags[:, m])
-            continue
-        _solve_pose(P, R_T, p_T, seed[m * seed_stride], q[m], sines[m - start], flags[:, m])
-    v3.angles_from_cos_sin(q[start:stop].reshape(-1), sines.reshape(-1))
-
-
-@njit(cache=True, nogil=True, parallel=True, error_model="numpy")
-def _solve_many(P, T, seed, q, flags, deviation, status):
-    """Poses T (n, 4, 4) in parallel chunks of ``_CHUNK``."""
-    n = T.shape[0]
-    for chunk in prange((n + _CHUNK - 1) // _CHUNK):
-        start = chunk * _CHUNK
-        _solve_block(P, T, seed, q, flags, deviation, status, start, min(start + _CHUNK, n))
-
-
-@_jit
-def _solve_serial(P, T, seed, q, flags, deviation, status):
-    """Poses T (n, 4, 4) on the calling thread (small batches: no thread pool to wake)."""
-    n = T.shape[0]
-    for start in range(0, n, _CHUNK):
-        _solve_block(P, T, seed, q, flags, deviation, status, start, min(start + _CHUNK, n))
-
-
-KERNELS = Kernels(_solve_one, _solve_many, _solve_serial, _solve_one_c)
-
-# --------------------------------------------------------------------------------------------
-# The Python face.
+# The Python face. The kernel (one pose, all 8 solutions) is C: src/screwik/_core/ur_type.c,
+# registered as "ur_type"; it reads P at the offsets of _FIELDS, which setup.py writes to
+# _core/ur_type_fields.h from the tuple above (one layout, no second copy).
 # --------------------------------------------------------------------------------------------
 
 
@@ -415,4 +219,4 @@ class URTypeSolver(KernelSolver):
 
     def __init__(self, robot: Robot) -> None:
         self.geometry = URTypeGeometry.from_robot(robot)
-        super().__init__(self.geometry.pack(), KERNELS, N_SOLUTIONS)
+        super().__init__(self.geometry.pack(), "ur_type", N_SOLUTIONS)
