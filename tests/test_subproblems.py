@@ -1240,3 +1240,47 @@ def test_sp5_bad_input_names_the_argument() -> None:
         with pytest.raises(ValueError) as info:
             sp5(*bad)
         assert str(info.value).split()[0] == name
+
+
+def test_c_loops_refuse_arrays_they_are_not_made_for() -> None:
+    """sp1..sp4 run the C core's loops (screwik._onepose, on _core/subproblems.h); called
+    directly with arrays of the wrong dtype, layout, shape or writability they raise, not crash."""
+    from screwik import _onepose
+
+    n = 3
+    v = np.ones((n, 3))
+    theta, ls, inf = np.empty(n), np.empty(n, dtype=np.bool_), np.empty(n, dtype=np.bool_)
+    _onepose.sp1_many(v, v, v, 1e-10, theta, ls, inf)  # the arrays it is made for
+    read_only = np.empty(n)
+    read_only.setflags(write=False)
+    with pytest.raises(TypeError, match="takes 7 arguments"):
+        _onepose.sp1_many(v, v, v, 1e-10, theta, ls)
+    with pytest.raises(TypeError, match="k must be a C-contiguous"):
+        _onepose.sp1_many(v, v, v.astype(np.float32), 1e-10, theta, ls, inf)
+    with pytest.raises(TypeError, match="q must be a C-contiguous"):
+        _onepose.sp1_many(v, np.ones((n, 6))[:, ::2], v, 1e-10, theta, ls, inf)
+    with pytest.raises(ValueError, match="k has the wrong shape"):
+        _onepose.sp1_many(v, v, np.ones((n + 1, 3)), 1e-10, theta, ls, inf)
+    with pytest.raises(TypeError, match="theta must be a C-contiguous, writable"):
+        _onepose.sp1_many(v, v, v, 1e-10, read_only, ls, inf)
+    with pytest.raises(ValueError, match="theta must have 3 dimensions"):
+        _onepose.sp2_many(v, v, v, v, 1e-10, theta, ls, inf)
+    with pytest.raises(ValueError, match="delta has the wrong shape"):
+        _onepose.sp3_many(v, v, v, np.ones(n + 1), 1e-10, np.empty((n, 2)), ls, inf)
+    with pytest.raises(TypeError):
+        _onepose.sp4_many(v, v, v, np.ones(n), "tol", np.empty((n, 2)), ls, inf)
+
+
+def test_c_sp3_setup_is_the_numba_one() -> None:
+    """The solvers' set-up packs an sp3's constants with the C core's sp3_setup (offset wrist) or
+    numba's (the families still compiled by numba): the same numbers, bit for bit."""
+    from screwik import _onepose
+    from screwik.subproblems import sp3_setup
+
+    rng = np.random.default_rng(41)
+    for _ in range(200):
+        p, q = rng.normal(size=(2, 3)) * 10.0 ** rng.integers(-3, 4)
+        k = rng.normal(size=3)
+        k /= np.linalg.norm(k)
+        args = tuple(tuple(float(x) for x in v) for v in (p, q, k))
+        assert _onepose.sp3_setup(*args) == sp3_setup(*args)

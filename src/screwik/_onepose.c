@@ -454,7 +454,8 @@ PyInit__onepose(void)
     }
     if (PyModule_AddFunctions(m, SK_SELECTION_METHODS) < 0
         || PyModule_AddFunctions(m, SK_TARGET_METHODS) < 0
-        || PyModule_AddFunctions(m, SK_PATH_METHODS) < 0) {
+        || PyModule_AddFunctions(m, SK_PATH_METHODS) < 0
+        || PyModule_AddFunctions(m, SK_SUBPROBLEM_METHODS) < 0) {
         Py_DECREF(m);
         return NULL;
     }

@@ -38,9 +38,11 @@ sp5 and sp6 return a NaN-padded (..., 4, ·) ``theta`` with a ``count``; their l
 returns the one minimiser (``count`` 1), found numerically (Levenberg–Marquardt from the best of
 a grid of starts), not in closed form.
 
-The batched functions broadcast over leading dimensions. The compiled scalar kernels
-(``sp1_kernel`` ...) are what the inverse-kinematics solvers call: the same code, one pose at a
-time.
+The batched functions broadcast over leading dimensions. sp1..sp4 are solved by the C core's
+kernels (``src/screwik/_core/subproblems.h``, which the C solvers call one pose at a time); the
+numba scalar kernels below (``sp1_kernel`` ...) are the same mathematics for the solvers still
+compiled by numba (the spherical-wrist and three-parallel families, sp5 and sp6), to be deleted
+with their last caller.
 """
 
 from __future__ import annotations
@@ -53,6 +55,10 @@ from numba import njit
 from numpy.typing import ArrayLike, NDArray
 
 from . import _vec3 as v3
+from ._onepose import sp1_many as _sp1_many
+from ._onepose import sp2_many as _sp2_many
+from ._onepose import sp3_many as _sp3_many
+from ._onepose import sp4_many as _sp4_many
 from ._poly import real_roots_kernel
 from ._validation import as_float_array, as_unit_vectors, broadcast_batch
 from .tolerances import ROOT_TOUCH_RTOL, SOLVE_RTOL
@@ -241,7 +247,8 @@ def sp2_kernel(p, q, k1, k2, tol):
 
 
 # --------------------------------------------------------------------------------------------
-# Batched loops over the kernels.
+# Helpers of the batched loops of sp5 and sp6 (those of sp1..sp4 are C: _core/bind_subproblems.c
+# on _core/subproblems.h).
 # --------------------------------------------------------------------------------------------
 
 
@@ -253,50 +260,6 @@ def _angle(root):
 @_jit
 def _vec(a, i):
     return (a[i, 0], a[i, 1], a[i, 2])
-
-
-@_jit
-def _tol(rtol, a, b):
-    return rtol * max(v3.norm(a), v3.norm(b))
-
-
-@_jit
-def _sp1_loop(p, q, k, rtol, theta, ls, inf):
-    for i in range(p.shape[0]):
-        pi, qi = _vec(p, i), _vec(q, i)
-        root, ls[i], inf[i] = sp1_kernel(pi, qi, _vec(k, i), _tol(rtol, pi, qi))
-        theta[i] = _angle(root)
-
-
-@_jit
-def _sp2_loop(p, q, k1, k2, rtol, theta, ls, inf):
-    for i in range(p.shape[0]):
-        pi, qi = _vec(p, i), _vec(q, i)
-        r = sp2_kernel(pi, qi, _vec(k1, i), _vec(k2, i), _tol(rtol, pi, qi))
-        first, second = r[0], r[1]
-        theta[i, 0, 0], theta[i, 0, 1] = _angle(first[0]), _angle(first[1])
-        theta[i, 1, 0], theta[i, 1, 1] = _angle(second[0]), _angle(second[1])
-        ls[i], inf[i] = r[2], r[3]
-
-
-@_jit
-def _sp3_loop(p, q, k, delta, rtol, theta, ls, inf):
-    for i in range(p.shape[0]):
-        pi, qi = _vec(p, i), _vec(q, i)
-        tol = rtol * max(v3.norm(pi), v3.norm(qi), abs(delta[i]))
-        r = sp3_kernel(pi, qi, _vec(k, i), delta[i], tol)
-        theta[i, 0], theta[i, 1] = _angle(r[0]), _angle(r[1])
-        ls[i], inf[i] = r[2], r[3]
-
-
-@_jit
-def _sp4_loop(h, p, k, d, rtol, theta, ls, inf):
-    for i in range(p.shape[0]):
-        hi, pi = _vec(h, i), _vec(p, i)
-        tol = rtol * max(v3.norm(hi) * v3.norm(pi), abs(d[i]))
-        r = sp4_kernel(hi, pi, _vec(k, i), d[i], tol)
-        theta[i, 0], theta[i, 1] = _angle(r[0]), _angle(r[1])
-        ls[i], inf[i] = r[2], r[3]
 
 
 # --------------------------------------------------------------------------------------------
@@ -382,7 +345,7 @@ def sp1(p: ArrayLike, q: ArrayLike, k: ArrayLike) -> SubproblemSolution:
     """
     shape, (p_, q_, k_) = _prepare({"p": p, "q": q, "k": k}, ("k",), {})
     theta, ls, inf = _outputs(p_.shape[0], ())
-    _sp1_loop(p_, q_, k_, SOLVE_RTOL, theta, ls, inf)
+    _sp1_many(p_, q_, k_, SOLVE_RTOL, theta, ls, inf)
     return _result(shape, theta, ls, inf)
 
 
@@ -406,7 +369,7 @@ def sp2(p: ArrayLike, q: ArrayLike, k1: ArrayLike, k2: ArrayLike) -> SubproblemS
     """
     shape, (p_, q_, k1_, k2_) = _prepare({"p": p, "q": q, "k1": k1, "k2": k2}, ("k1", "k2"), {})
     theta, ls, inf = _outputs(p_.shape[0], (2, 2))
-    _sp2_loop(p_, q_, k1_, k2_, SOLVE_RTOL, theta, ls, inf)
+    _sp2_many(p_, q_, k1_, k2_, SOLVE_RTOL, theta, ls, inf)
     return _result(shape, theta, ls, inf)
 
 
@@ -432,7 +395,7 @@ def sp3(p: ArrayLike, q: ArrayLike, k: ArrayLike, delta: ArrayLike) -> Subproble
     if np.any(d_ < 0.0):
         raise ValueError("delta must be >= 0 (it is a distance)")
     theta, ls, inf = _outputs(p_.shape[0], (2,))
-    _sp3_loop(p_, q_, k_, d_, SOLVE_RTOL, theta, ls, inf)
+    _sp3_many(p_, q_, k_, d_, SOLVE_RTOL, theta, ls, inf)
     return _result(shape, theta, ls, inf)
 
 
@@ -456,7 +419,7 @@ def sp4(h: ArrayLike, p: ArrayLike, k: ArrayLike, d: ArrayLike) -> SubproblemSol
     """
     shape, (h_, p_, k_, d_) = _prepare({"h": h, "p": p, "k": k}, ("k",), {"d": d})
     theta, ls, inf = _outputs(p_.shape[0], (2,))
-    _sp4_loop(h_, p_, k_, d_, SOLVE_RTOL, theta, ls, inf)
+    _sp4_many(h_, p_, k_, d_, SOLVE_RTOL, theta, ls, inf)
     return _result(shape, theta, ls, inf)
 
 

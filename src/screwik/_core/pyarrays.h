@@ -23,5 +23,6 @@ int sk_check_array(PyObject *obj, const char *name, int type, int ndim, const np
 extern PyMethodDef SK_SELECTION_METHODS[];
 extern PyMethodDef SK_TARGET_METHODS[];
 extern PyMethodDef SK_PATH_METHODS[];
+extern PyMethodDef SK_SUBPROBLEM_METHODS[];
 
 #endif

@@ -64,8 +64,8 @@ import numpy as np
 from numpy.typing import NDArray
 
 from .. import _vec3 as v3
+from .._onepose import sp3_setup
 from ..families import Family, common_point, point_line_distance, require
-from ..subproblems import sp3_setup
 from ..tolerances import SINGULAR_RTOL, SOLVE_RTOL
 from ._base import KernelSolver
 from ._slots import field_offsets, pack_fields
