@@ -1,5 +1,7 @@
 from typing import Any
 
+kernels: dict[str, tuple[int, int]]
+
 def configure(cls: type, n_flags: int, messages: tuple[str, ...], /) -> None: ...
 def solve(address: int, params: Any, T: Any, K: int, seed: Any, /) -> Any: ...
 def solve_many(
@@ -14,8 +16,6 @@ def solve_many(
     n_threads: int,
     /,
 ) -> None: ...
-
-kernels: dict[str, tuple[int, int]]
 
 # selection (_core/bind_selection.c)
 def nearest_many(
@@ -59,3 +59,18 @@ def evaluate_poses(
     position_control: Any, rotation_control: Any, binomial: Any, segment: Any, t: Any, out: Any, /
 ) -> None: ...
 def quaternions_from_matrices(R: Any, out: Any, /) -> None: ...
+
+# bind_subproblems.c: the batched sp1..sp4 of screwik.subproblems, and an sp3's constants
+def sp1_many(p: Any, q: Any, k: Any, rtol: float, theta: Any, ls: Any, inf: Any, /) -> None: ...
+def sp2_many(
+    p: Any, q: Any, k1: Any, k2: Any, rtol: float, theta: Any, ls: Any, inf: Any, /
+) -> None: ...
+def sp3_many(
+    p: Any, q: Any, k: Any, delta: Any, rtol: float, theta: Any, ls: Any, inf: Any, /
+) -> None: ...
+def sp4_many(
+    h: Any, p: Any, k: Any, d: Any, rtol: float, theta: Any, ls: Any, inf: Any, /
+) -> None: ...
+def sp3_setup(
+    p: tuple[float, float, float], q: tuple[float, float, float], k: tuple[float, float, float], /
+) -> tuple[float, float, float, float, float, float]: ...
