@@ -429,8 +429,13 @@ def measure_arm(box: Sandbox, spec: dict[str, Any]) -> dict[str, Any]:
     return res
 
 
-def measure_cli(box: Sandbox, argv: list[str]) -> Run:
-    return box.run([str(box.venv / "bin" / "screwik"), *argv])
+def measure_cli(box: Sandbox, argv: list[str], again: bool = False) -> list[Run]:
+    """The command in a fresh process; with ``again``, once more with the cache it left."""
+    dirs = box.fresh_dirs()
+    runs = [box.run([str(box.venv / "bin" / "screwik"), *argv], dirs=dirs)]
+    if again:
+        runs.append(box.run([str(box.venv / "bin" / "screwik"), *argv], dirs=dirs))
+    return runs
 
 
 # ------------------------------------------------------------------------------ the report
@@ -445,7 +450,7 @@ def render(
     install: dict[str, Any] | None,
     imp: dict[str, Any],
     arms: list[dict[str, Any]],
-    cli: list[tuple[str, Run]],
+    cli: list[tuple[str, list[Run]]],
     paper: Run | None,
     box: Sandbox,
 ) -> str:
@@ -557,20 +562,22 @@ def render(
             "",
             "## The command line, each in a fresh process",
             "",
-            "Wall time of the whole process, seconds.",
+            "Wall time of the whole process, seconds; *next process*: the same command again "
+            'with the numba cache the first one left (the issue\'s "second call").',
             "",
-            "| command | wall, s | exit | numba files | stderr |",
-            "|---|---|---|---|---|",
+            "| command | wall, s | next process, s | exit | numba files | stderr |",
+            "|---|---|---|---|---|---|",
         ]
-        for name, r in cli:
+        for name, (r, r2) in cli:
             joints = " ".join(str(j) for j in JOINTS_DEG)
             lines.append(
                 f"| `screwik ik --robot {name} --from-joints-deg {joints}` | {r.wall:.2f} | "
-                f"{r.returncode} | {r.numba_files} | {r.stderr_note()} |"
+                f"{r2.wall:.2f} | {r.returncode}, {r2.returncode} | {r.numba_files} | "
+                f"{r.stderr_note()} |"
             )
         if paper is not None:
             lines.append(
-                f"| `screwik paper` | {paper.wall:.2f} | {paper.returncode} | "
+                f"| `screwik paper` | {paper.wall:.2f} | | {paper.returncode} | "
                 f"{paper.numba_files} | {paper.stderr_note()} |"
             )
     return "\n".join(lines) + "\n"
@@ -664,19 +671,21 @@ def main(argv: list[str] | None = None) -> int:
             else:
                 print(f"  failed: {res['first_run'].stderr_note()}", flush=True)
 
-        cli: list[tuple[str, Run]] = []
+        cli: list[tuple[str, list[Run]]] = []
         if not args.no_cli:
             catalog_arms = [s["name"] for s in specs if s["catalog"]]
             for name in catalog_arms[:1] if args.quick else catalog_arms:
                 print(f"[{name}] screwik ik ...", flush=True)
                 joints = [str(j) for j in JOINTS_DEG]
-                r = measure_cli(box, ["ik", "--robot", name, "--from-joints-deg", *joints])
-                print(f"  {r.wall:.2f} s, exit {r.returncode}", flush=True)
-                cli.append((name, r))
+                runs = measure_cli(
+                    box, ["ik", "--robot", name, "--from-joints-deg", *joints], again=True
+                )
+                print(f"  {runs[0].wall:.2f} s, then {runs[1].wall:.2f} s", flush=True)
+                cli.append((name, runs))
         paper = None
         if not (args.no_paper or args.quick):
             print("screwik paper ...", flush=True)
-            paper = measure_cli(box, ["paper"])
+            paper = measure_cli(box, ["paper"])[0]
             print(f"  {paper.wall:.2f} s, exit {paper.returncode}", flush=True)
 
         load_after = os.getloadavg()
