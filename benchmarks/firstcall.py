@@ -58,6 +58,7 @@ import json
 import os
 import platform
 import shutil
+import signal
 import statistics
 import subprocess
 import sys
@@ -610,6 +611,8 @@ def main(argv: list[str] | None = None) -> int:
     repeats = args.repeats or (3 if args.quick else 7)
     source = args.source.resolve()
 
+    # SIGTERM as an exit: the running child is killed and the temporary directory removed.
+    signal.signal(signal.SIGTERM, lambda *_: sys.exit(143))
     root = Path(tempfile.mkdtemp(prefix="screwik-firstcall-"))
     load_before = os.getloadavg()
     started = dt.datetime.now(dt.timezone.utc)
