@@ -6,9 +6,10 @@ just-in-time compilation at run time. A machine without a C compiler installs fr
 (built per platform, see the README's design notes); from source it cannot install.
 
 ``src/screwik/_core/tolerances.h`` is written here from ``screwik/tolerances.py``, the one place
-tolerances live, so that the C kernels and Python read the same numbers. Likewise
-``_core/layout.h`` holds the layouts of the packed parameter vectors that Python writes and C
-reads (``_chain.py``'s chain, the ``_FIELDS`` of the solvers), read from their modules' source,
+tolerances live, so that the C kernels and Python read the same numbers. Likewise the layouts of
+the packed parameter vectors that Python writes and C reads, read from their modules' source:
+``_core/<family>_fields.h`` from a closed-form family's ``_FIELDS`` (names as Python spells
+them), ``_core/layout.h`` for the chain of ``_chain.py`` and the general solver (prefixed names);
 and ``_core/elimination_tables.h`` the interpolation tables of ``solvers/_elimination.py``.
 """
 
@@ -24,6 +25,12 @@ HERE = Path(__file__).parent
 CORE = HERE / "src" / "screwik" / "_core"
 
 
+def _write_if_changed(header: Path, text: str) -> None:
+    """Write a generated header only when its text changes (no needless rebuild)."""
+    if not header.exists() or header.read_text() != text:
+        header.write_text(text)
+
+
 def write_tolerances_header() -> None:
     """``_core/tolerances.h``: each ``NAME: Final[float] = value`` of tolerances.py as a macro."""
     tree = ast.parse((HERE / "src" / "screwik" / "tolerances.py").read_text())
@@ -37,15 +44,7 @@ def write_tolerances_header() -> None:
             value = ast.literal_eval(node.value)
             lines.append(f"#define {node.target.id} {float(value)!r}")
     lines.append("#endif")
-    text = "\n".join(lines) + "\n"
-    header = CORE / "tolerances.h"
-    if not header.exists() or header.read_text() != text:
-        header.write_text(text)
-
-
-def _write_if_changed(header: Path, text: str) -> None:
-    if not header.exists() or header.read_text() != text:
-        header.write_text(text)
+    _write_if_changed(CORE / "tolerances.h", "\n".join(lines) + "\n")
 
 
 def _integer_constants(source: Path, env: dict[str, object]) -> dict[str, object]:
@@ -75,6 +74,39 @@ def _integer_constants(source: Path, env: dict[str, object]) -> dict[str, object
                 with contextlib.suppress(KeyError, TypeError):  # not an integer constant
                     env[target.id] = value(node.value)
     return env
+
+
+#: The families whose C kernel reads a packed parameter vector laid out by the literal tuple
+#: ``_FIELDS`` of ``(name, size)`` in ``screwik/solvers/<family>.py``.
+FIELD_FAMILIES = ("offset_wrist", "ur_type")
+
+
+def write_fields_header(family: str) -> None:
+    """``_core/<family>_fields.h``: the offset of each field of ``_FIELDS`` in the packed vector,
+    named as the Python module names it (the field's name in capitals), and the total size."""
+    tree = ast.parse((HERE / "src" / "screwik" / "solvers" / f"{family}.py").read_text())
+    fields = None
+    for node in tree.body:
+        if isinstance(node, ast.Assign) and [getattr(t, "id", None) for t in node.targets] == [
+            "_FIELDS"
+        ]:
+            fields = ast.literal_eval(node.value)
+    if fields is None:
+        raise RuntimeError(f"screwik/solvers/{family}.py has no literal _FIELDS")
+    guard = f"SCREWIK_{family.upper()}_FIELDS_H"
+    lines = [
+        f"/* Written by setup.py from _FIELDS of screwik/solvers/{family}.py: where each field of",
+        " * the packed parameter vector starts. */",
+        f"#ifndef {guard}",
+        f"#define {guard}",
+        "enum {",
+    ]
+    offset = 0
+    for name, size in fields:
+        lines.append(f"    {name.upper()} = {offset}, /* {name}: {size} */")
+        offset += size
+    lines += [f"    {family.upper()}_N_PARAMS = {offset}", "};", "#endif"]
+    _write_if_changed(CORE / f"{family}_fields.h", "\n".join(lines) + "\n")
 
 
 #: (module, C prefix, the module's constants as C names, the name of its _FIELDS tuple or None)
@@ -139,6 +171,8 @@ def write_elimination_tables() -> None:
 write_tolerances_header()
 write_layout_header()
 write_elimination_tables()
+for family in FIELD_FAMILIES:
+    write_fields_header(family)
 
 setup(
     ext_modules=[
@@ -148,12 +182,17 @@ setup(
             include_dirs=[numpy.get_include(), str(CORE.relative_to(HERE))],
             depends=sorted(str(p.relative_to(HERE)) for p in CORE.glob("*.h")),
             # -ffp-contract=off: no fused multiply-adds, so results do not depend on the CPU the
-            # wheel runs on; -fno-math-errno: sqrt inlined (no kernel reads errno).
+            # wheel runs on; -fno-math-errno: sqrt inlined (no kernel reads errno);
+            # -fno-trapping-math: no kernel reads the floating-point exception flags, so selects
+            # between computed values stay selects (the branch-free loop of vec3.h's fast_atan2
+            # vectorises instead of mispredicting a branch per angle: half an offset-wrist pose's
+            # time); the values computed are the same.
             extra_compile_args=[
                 "-std=c11",
                 "-O3",
                 "-ffp-contract=off",
                 "-fno-math-errno",
+                "-fno-trapping-math",
                 "-pthread",
             ],
             extra_link_args=["-pthread"],

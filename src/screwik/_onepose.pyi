@@ -3,6 +3,8 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
+kernels: dict[str, tuple[int, int]]
+
 def configure(cls: type, n_flags: int, messages: tuple[str, ...], /) -> None: ...
 def solve(address: int, params: Any, T: Any, K: int, seed: Any, /) -> Any: ...
 def solve_many(
@@ -18,18 +20,63 @@ def solve_many(
     /,
 ) -> None: ...
 
-kernels: dict[str, tuple[int, int]]
+# selection (_core/bind_selection.c)
+def nearest_many(
+    q: Any,
+    valid: Any,
+    exact: Any,
+    ref: Any,
+    lower: Any,
+    upper: Any,
+    weights: Any,
+    out_q: Any,
+    out_rep: Any,
+    out_slot: Any,
+    /,
+) -> None: ...
+def follow(
+    q: Any,
+    valid: Any,
+    exact: Any,
+    singular: Any,
+    lower: Any,
+    upper: Any,
+    weights: Any,
+    reference: Any,
+    first: int,
+    reseeded: Any,
+    out_q: Any,
+    out_slot: Any,
+    free_slot: Any,
+    out_limit: Any,
+    /,
+) -> int: ...
 
-# bind_selection.c, bind_targets.c, bind_path.c (main's bindings; arrays checked in C)
-def nearest_many(*args: Any) -> None: ...
-def follow(*args: Any) -> int: ...
+# targets of the reversed solvers (_core/bind_targets.c)
 def inverse_targets(
     T: Any, length_scale: float, out: Any, deviation: Any, status: Any, /
 ) -> None: ...
+
+# paths (_core/bind_path.c)
 def evaluate_poses(
     position_control: Any, rotation_control: Any, binomial: Any, segment: Any, t: Any, out: Any, /
 ) -> None: ...
 def quaternions_from_matrices(R: Any, out: Any, /) -> None: ...
+
+# bind_subproblems.c: the batched sp1..sp4 of screwik.subproblems, and an sp3's constants
+def sp1_many(p: Any, q: Any, k: Any, rtol: float, theta: Any, ls: Any, inf: Any, /) -> None: ...
+def sp2_many(
+    p: Any, q: Any, k1: Any, k2: Any, rtol: float, theta: Any, ls: Any, inf: Any, /
+) -> None: ...
+def sp3_many(
+    p: Any, q: Any, k: Any, delta: Any, rtol: float, theta: Any, ls: Any, inf: Any, /
+) -> None: ...
+def sp4_many(
+    h: Any, p: Any, k: Any, d: Any, rtol: float, theta: Any, ls: Any, inf: Any, /
+) -> None: ...
+def sp3_setup(
+    p: tuple[float, float, float], q: tuple[float, float, float], k: tuple[float, float, float], /
+) -> tuple[float, float, float, float, float, float]: ...
 
 # bind_chain.c: forward kinematics and Jacobians of a packed chain (screwik/_chain.py)
 def fk_one(C: NDArray[np.float64], q: NDArray[np.float64], /) -> NDArray[np.float64] | None: ...

@@ -2,10 +2,14 @@
  * line here makes it reachable from Python (screwik._onepose.kernels). */
 #include "kernels.h"
 
+double sk_offset_wrist(const double *P, intptr_t n, const double *T, double *q, bool *flags);
+double sk_ur_type(const double *P, intptr_t n, const double *T, double *q, bool *flags);
 double sk_general(const double *, intptr_t, const double *, double *, bool *);
 double sk_general_doubtful(const double *, intptr_t, const double *, double *, bool *);
 
 const kernel_entry SCREWIK_KERNELS[] = {
+    {"offset_wrist", sk_offset_wrist, 8},
+    {"ur_type", sk_ur_type, 8},
     {"general", sk_general, 16},
     {"general_doubtful", sk_general_doubtful, 16},
     {NULL, NULL, 0},
