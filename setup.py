@@ -132,7 +132,13 @@ def write_layout_header() -> None:
     ]
     env: dict[str, object] = {}
     for module, prefix, names, fields in LAYOUTS:
+        # Names a module defines itself must come from it, never from the module before.
+        for name in (*names, fields):
+            env.pop(name, None)  # type: ignore[arg-type]
         env = _integer_constants(HERE / "src" / "screwik" / module, env)
+        missing = [n for n in (*names, fields) if n is not None and n not in env]
+        if missing:
+            raise RuntimeError(f"screwik/{module}: no integer constant(s) {missing} to write")
         lines.append(f"/* screwik/{module} */")
         for name, c_name in names.items():
             lines.append(f"#define {prefix}_{c_name} {int(env[name])}")  # type: ignore[call-overload]

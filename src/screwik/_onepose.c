@@ -26,10 +26,9 @@
 #include "pyarrays.h"
 #include <string.h>
 #include <math.h>
-#include <stdatomic.h>
-#include <pthread.h>
 
 #include "kernels.h"
+#include "parallel.h"
 
 enum { N_FLAGS_MAX = 8 };
 
@@ -223,12 +222,13 @@ typedef struct {
     double *q, *deviation;
     npy_bool *flags;
     npy_int8 *status;
-    atomic_long next;
 } batch_job;
 
+/* Poses start .. stop − 1 of the job (a run_batch body, parallel.h). */
 static void
-solve_range(batch_job *job, npy_intp start, npy_intp stop)
+solve_range(void *ctx, intptr_t start, intptr_t stop)
 {
+    batch_job *job = (batch_job *)ctx;
     npy_intp K = job->K, n = job->n;
     npy_bool local[N_FLAGS_MAX * MAX_K];
     for (npy_intp m = start; m < stop; m++) {
@@ -253,19 +253,6 @@ solve_range(batch_job *job, npy_intp start, npy_intp stop)
                 memset(job->flags + (f * n + m) * K, 0, K * sizeof(npy_bool));
             }
         }
-    }
-}
-
-static void *
-batch_worker(void *arg)
-{
-    batch_job *job = (batch_job *)arg;
-    for (;;) {
-        npy_intp start = (npy_intp)atomic_fetch_add(&job->next, CHUNK);
-        if (start >= job->n) {
-            return NULL;
-        }
-        solve_range(job, start, start + CHUNK < job->n ? start + CHUNK : job->n);
     }
 }
 
@@ -370,30 +357,9 @@ solve_many(PyObject *self, PyObject *const *args, Py_ssize_t nargs)
     job.flags = (npy_bool *)PyArray_DATA((PyArrayObject *)args[5]);
     job.deviation = (double *)PyArray_DATA((PyArrayObject *)args[6]);
     job.status = (npy_int8 *)PyArray_DATA((PyArrayObject *)args[7]);
-    atomic_init(&job.next, 0);
-    npy_intp useful = (n + CHUNK - 1) / CHUNK;
-    if (n_threads > useful) {
-        n_threads = useful > 0 ? useful : 1;
-    }
-    int failed = 0;
+    int failed;
     Py_BEGIN_ALLOW_THREADS
-    pthread_t threads[256];
-    Py_ssize_t started = 0;
-    if (n_threads > 256) {
-        n_threads = 256;
-    }
-    for (Py_ssize_t i = 1; i < n_threads; i++) {
-        if (pthread_create(&threads[started], NULL, batch_worker, &job) != 0) {
-            break; /* fewer threads: the work is shared by those there are */
-        }
-        started++;
-    }
-    batch_worker(&job);
-    for (Py_ssize_t i = 0; i < started; i++) {
-        if (pthread_join(threads[i], NULL) != 0) {
-            failed = 1;
-        }
-    }
+    failed = run_batch(solve_range, &job, n, CHUNK, n_threads) != 0;
     Py_END_ALLOW_THREADS
     if (failed) {
         PyErr_SetString(PyExc_RuntimeError, "a batch thread could not be joined");

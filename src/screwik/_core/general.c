@@ -99,17 +99,6 @@ static inline bool *flag_at(general_out out, int flag, int slot)
 /* The packed chain inside P. */
 static inline const double *chain_of(const double *P) { return P + GENERAL_CHAIN; }
 
-/* angle in (−π, π]. */
-static double wrap(double angle)
-{
-    double turns = (angle + SK_PI) / (2.0 * SK_PI);
-    double shifted = (angle + SK_PI) - 2.0 * SK_PI * floor(turns);
-    if (shifted <= 0.0) {
-        shifted += 2.0 * SK_PI;
-    }
-    return shifted - SK_PI;
-}
-
 /* a % b as Python computes it for floats (the result takes the sign of b). */
 static double py_mod(double a, double b)
 {
@@ -232,7 +221,7 @@ static bool is_duplicate(const double (*q)[6], int count, const double theta[6],
     for (int s = 0; s < count; s++) {
         bool far = false;
         for (int j = 0; j < 6; j++) {
-            if (fabs(wrap(theta[j] - q[s][j])) > tol) {
+            if (fabs(wrap_angle(theta[j] - q[s][j])) > tol) {
                 far = true;
                 break;
             }
@@ -353,7 +342,7 @@ static void write_general(general_out out, int slot, const double theta[6], bool
                           bool singular, bool unconverged)
 {
     for (int j = 0; j < 6; j++) {
-        out.q[6 * slot + j] = wrap(theta[j]);
+        out.q[6 * slot + j] = wrap_angle(theta[j]);
     }
     *flag_at(out, FLAG_VALID, slot) = true;
     *flag_at(out, FLAG_LEAST_SQUARES, slot) = least_squares;
@@ -445,7 +434,7 @@ static bool refit(const arrangement_roots *ar, int n, const int *group, int m, d
     double lo = INFINITY, hi = -INFINITY;
     double ref = atan2(zi[group[0]], zr[group[0]]);
     for (int g = 0; g < m; g++) {
-        double t = wrap(atan2(zi[group[g]], zr[group[g]]) - ref);
+        double t = wrap_angle(atan2(zi[group[g]], zr[group[g]]) - ref);
         lo = py_min(lo, t);
         hi = py_max(hi, t);
     }
@@ -479,7 +468,7 @@ static double joint_distance(const double theta[6], const double *q_s)
 {
     double far = 0.0;
     for (int j = 0; j < 6; j++) {
-        far = py_max(far, fabs(wrap(theta[j] - q_s[j])));
+        far = py_max(far, fabs(wrap_angle(theta[j] - q_s[j])));
     }
     return far;
 }
@@ -508,7 +497,7 @@ static int same_solution(const double *C, mat3 R_T, vec3 p_T, general_out out, i
             }
             double mid[6], pos, rot;
             for (int j = 0; j < 6; j++) {
-                mid[j] = q_s[j] + 0.5 * wrap(theta[j] - q_s[j]);
+                mid[j] = q_s[j] + 0.5 * wrap_angle(theta[j] - q_s[j]);
             }
             mat3 R;
             vec3 p;
@@ -603,7 +592,7 @@ static void from_roots(const double *P, mat3 R_T, vec3 p_T, const double G[4][4]
         for (int i = 0; i < n_wide; i++) {
             double a_i = atan2(zi[wide[i]], zr[wide[i]]);
             double a_n = atan2(zi[wide[(i + 1) % n_wide]], zr[wide[(i + 1) % n_wide]]);
-            double gap = py_mod(wrap(a_n - a_i), 2.0 * SK_PI);
+            double gap = py_mod(wrap_angle(a_n - a_i), 2.0 * SK_PI);
             if (gap > biggest) {
                 biggest = gap;
                 start = (i + 1) % n_wide;
@@ -622,7 +611,7 @@ static void from_roots(const double *P, mat3 R_T, vec3 p_T, const double G[4][4]
         while (i + m < n_wide) {
             int prev = wide[(start + i + m - 1) % n_wide];
             int nxt = wide[(start + i + m) % n_wide];
-            double gap = wrap(atan2(zi[nxt], zr[nxt]) - atan2(zi[prev], zr[prev]));
+            double gap = wrap_angle(atan2(zi[nxt], zr[nxt]) - atan2(zi[prev], zr[prev]));
             if (fabs(gap) > GROUP_GAP) {
                 break;
             }

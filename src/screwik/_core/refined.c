@@ -61,19 +61,6 @@ typedef struct {
 
 static inline bool *flag(flag_rows fl, int f, int k) { return &fl.base[f * fl.stride + k]; }
 
-/* angle in (−π, π]. */
-static double
-wrap_angle(double angle)
-{
-    const double pi = 3.141592653589793;
-    double turns = (angle + pi) / (2.0 * pi);
-    double shifted = (angle + pi) - 2.0 * pi * floor(turns); /* in [0, 2π) */
-    if (shifted <= 0.0) {
-        shifted += 2.0 * pi;
-    }
-    return shifted - pi;
-}
-
 /* a and b (6 angles) are one solution: every joint within `same` after wrapping. */
 static bool
 same_solution(const double *a, const double *b, double same)

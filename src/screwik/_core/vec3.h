@@ -65,6 +65,19 @@ static inline mat3 m3_mul(mat3 A, mat3 B)
 /* √(a² + b²) (the kernels' numbers are far from overflow, so no libm hypot). */
 static inline double length2(double a, double b) { return sqrt(a * a + b * b); }
 
+/* angle in (−π, π] (the solvers' joint angles; the general solver and the calibrated arms' refinement
+ * compare and return wrapped angles). */
+static inline double wrap_angle(double angle)
+{
+    const double pi = 3.141592653589793;
+    double turns = (angle + pi) / (2.0 * pi);
+    double shifted = (angle + pi) - 2.0 * pi * floor(turns); /* in [0, 2π) */
+    if (shifted <= 0.0) {
+        shifted += 2.0 * pi;
+    }
+    return shifted - pi;
+}
+
 /* The 3-vector packed at P[i .. i + 2]. */
 static inline vec3 v3_at(const double *P, intptr_t i) { return (vec3){P[i], P[i + 1], P[i + 2]}; }
 
