@@ -5,14 +5,14 @@ Usage::
     python benchmarks/peers.py [--quick] [--robot NAME] [--seed N] [--output PATH]
 
 The rows are the methods of ``screwik paper``'s Figure 8 (screwik's NIKA-T and the reference
-implementations of ``screwik.baselines``) and every external peer that is installed:
+implementations of ``screwik.paper.baselines``) and every external peer that is installed:
 
 * EAIK (``eaik.IK_HP.HPRobot``; ``pip install "screwik[bench]"``),
 * ssik, both as its build artifact (``ssik build`` on a URDF written from the catalog model, the
   path its documentation recommends for deployment) and live (``Manipulator.from_axes``),
 * roboticstoolbox-python: its C++ Levenberg–Marquardt ``ik_LM`` and its analytic
   ``analytic_ik()`` (closed form derived with SymPy once per robot), on a ``DHRobot`` built from
-  the D-H table of :class:`screwik.baselines.DHModel`,
+  the D-H table of :class:`screwik.paper.baselines.DHModel`,
 * py-opw-kinematics (OPW parameters of the arm; only where the catalog gives them).
 
 A peer that is not installed, or whose model of the arm cannot be built, is listed with the
@@ -121,7 +121,7 @@ def hp_model(robot: Any) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
 
 
 def screwik_methods(problem: Problem) -> list[Method]:
-    from screwik.baselines import DHMethod, DualQuaternionMethod, GeometricPK, NumericalIK
+    from screwik.paper.baselines import DHMethod, DualQuaternionMethod, GeometricPK, NumericalIK
 
     robot, T, q, seeds = problem.robot, problem.T, problem.q, problem.seeds
     out = []
@@ -147,7 +147,7 @@ def screwik_methods(problem: Problem) -> list[Method]:
         m = cls(robot)
         out.append(
             Method(
-                f"{m.name} (screwik.baselines)",
+                f"{m.name} (screwik.paper.baselines)",
                 what,
                 solve=lambda k, m=m: rows(m.solve(T[k])),
                 ik=lambda k, m=m: m.solve(T[k]),
@@ -158,7 +158,7 @@ def screwik_methods(problem: Problem) -> list[Method]:
     lm = NumericalIK(robot)
     out.append(
         Method(
-            "LM (screwik.baselines)",
+            "LM (screwik.paper.baselines)",
             "plain NumPy: Levenberg-Marquardt on the POE FK, nearby seed",
             solve=lambda k: rows(lm.solve(T[k], seeds[k])),
             ik=lambda k: lm.solve(T[k], seeds[k]),
@@ -326,7 +326,7 @@ def rtb_methods(problem: Problem) -> list[Method]:
     except ImportError:
         reason = "not installed (`pip install roboticstoolbox-python`)"
         return [Method(lm_name, what_lm, reason), Method(an_name, what_an, reason)]
-    from screwik.baselines import DHModel
+    from screwik.paper.baselines import DHModel
 
     robot, T, q, seeds = problem.robot, problem.T, problem.q, problem.seeds
     model = DHModel.from_robot(robot)
@@ -535,7 +535,7 @@ def time_all(methods: Sequence[Method], n_poses: int, samples: int) -> None:
 
 
 def machine_lines(peers: Sequence[str]) -> list[str]:
-    from screwik.baselines.compare import machine_description
+    from screwik.paper.baselines.compare import machine_description
 
     info = machine_description()
     info["peers"] = ", ".join(peers) or "none installed"

@@ -97,8 +97,9 @@ def main(argv: list[str] | None = None) -> int:
         PAPER_TIMING_PLATFORM,
         PAPER_TRAJECTORY_IK_TIME_MS,
         PAPER_TRAJECTORY_POINTS,
+        paper_waypoints,
     )
-    from screwik.trajectory import CartesianPath, follow, paper_waypoints
+    from screwik.trajectory import CartesianPath, follow
 
     if args.threads is not None:
         numba.set_num_threads(args.threads)

@@ -1,4 +1,4 @@
-"""The paper's comparison methods (screwik.baselines): D-H, dual quaternion, G-PK, numerical LM.
+"""The paper's comparison methods (screwik.paper.baselines): D-H, dual quaternion, G-PK, LM.
 
 Every closed-form method is checked three ways on the paper's GSK-RB20 and on the Puma 560 (an
 offset-wrist arm with a lateral instead of a shoulder offset): seeded random FK -> IK round trips
@@ -18,7 +18,8 @@ import pytest
 
 from reference import dh_standard
 from screwik import catalog
-from screwik.baselines import (
+from screwik.lie import pose_error
+from screwik.paper.baselines import (
     PAPER_METHODS,
     DHMethod,
     DHModel,
@@ -26,7 +27,6 @@ from screwik.baselines import (
     GeometricPK,
     NumericalIK,
 )
-from screwik.lie import pose_error
 from screwik.tolerances import FK_CHECK_RTOL
 
 CLOSED_FORM = [GeometricPK, DualQuaternionMethod, DHMethod]
@@ -233,8 +233,8 @@ def test_numerical_parameters_checked(kwargs: dict, message: str) -> None:
 
 def test_methods_reach_within_the_papers_table2_errors() -> None:
     """Table 2's largest error is 0.0003 deg (DH); every method here is far below it."""
-    from screwik.baselines.compare import comparison_methods, find_reference
     from screwik.paper import PAPER_JOINTS_DEG, paper_table2_errors
+    from screwik.paper.baselines.compare import comparison_methods, find_reference
 
     robot = catalog.load("gsk-rb20")
     q = np.deg2rad(PAPER_JOINTS_DEG)

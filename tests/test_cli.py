@@ -1,7 +1,7 @@
 """The ``screwik`` command: in-process through ``main`` and once as ``python -m screwik``.
 
-Reference values: eq. (23) of Liao et al. as printed (in ``screwik.cli.PAPER_EQ23_PRINTED``) and the
-position (1028.154, -82.182, 937.221) mm that NOTES.md recomputes from the paper's joint angles.
+Reference values: eq. (23) of Liao et al. as printed (in ``screwik.paper.PAPER_EQ23_PRINTED``) and
+the position (1028.154, -82.182, 937.221) mm that NOTES.md recomputes from the paper's joint angles.
 Printed numbers are compared within half a unit of the last digit of each side.
 """
 
@@ -16,7 +16,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from screwik.cli import PAPER_EQ23_PRINTED, main
+from screwik.cli import main
+from screwik.paper import PAPER_EQ23_PRINTED
 from screwik.tolerances import FK_CHECK_RTOL
 
 PAPER_JOINTS = ["-4.57", "8.88", "17.94", "0", "61.88", "37.39"]

@@ -186,7 +186,8 @@ def test_without_matplotlib_plot_says_which_extra(
     monkeypatch.setattr(builtins, "__import__", no_matplotlib)
     code, _, err = run(capsys, "trajectory", "--paper", "--out", str(tmp_path), "--plot")
     assert code == 2 and "screwik[plot]" in err
-    from screwik.trajectory import paper_task, plotting
+    from screwik.paper import paper_task
+    from screwik.trajectory import plotting
 
     _, _, result = paper_task()
     with pytest.raises(ImportError, match=r"screwik\[plot\]"):
@@ -194,9 +195,8 @@ def test_without_matplotlib_plot_says_which_extra(
 
 
 def test_paper_report_has_the_trajectory_section(capsys: pytest.CaptureFixture[str]) -> None:
-    from screwik.cli import PAPER_SECTIONS
-    from screwik.cli.report import paper_context
-    from screwik.cli.report_trajectory import section_trajectory
+    from screwik.paper import PAPER_SECTIONS, paper_context
+    from screwik.paper.report_trajectory import section_trajectory
 
     assert PAPER_SECTIONS[-1] is section_trajectory
     section = section_trajectory(paper_context())
@@ -212,7 +212,8 @@ def test_paper_report_has_the_trajectory_section(capsys: pytest.CaptureFixture[s
 def test_step_in_the_stated_unit_sets_the_number_of_points(
     tmp_path: Path, capsys: pytest.CaptureFixture[str]
 ) -> None:
-    from screwik.trajectory import CartesianPath, paper_waypoints
+    from screwik.paper import paper_waypoints
+    from screwik.trajectory import CartesianPath
 
     lengths_mm = CartesianPath(paper_waypoints()).segment_lengths * 1000.0
     expected = 1 + int(np.sum(np.ceil(lengths_mm / 50.0)))

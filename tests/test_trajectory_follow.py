@@ -12,7 +12,7 @@ import numpy as np
 import pytest
 
 from screwik import catalog
-from screwik.paper import PAPER_JOINTS_DEG, PAPER_TRAJECTORY_POINTS
+from screwik.paper import PAPER_JOINTS_DEG, PAPER_TRAJECTORY_POINTS, paper_task, paper_waypoints
 from screwik.tolerances import FK_CHECK_RTOL
 from screwik.trajectory import (
     CartesianPath,
@@ -20,8 +20,6 @@ from screwik.trajectory import (
     TimeLaw,
     follow,
     joint_rates,
-    paper_task,
-    paper_waypoints,
 )
 
 

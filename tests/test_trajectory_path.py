@@ -11,8 +11,9 @@ import math
 import numpy as np
 import pytest
 
+from screwik.paper import paper_waypoints
 from screwik.poses import pose_from_xyz_fixed
-from screwik.trajectory import CartesianPath, PathShape, Spacing, _quat, paper_waypoints
+from screwik.trajectory import CartesianPath, PathShape, Spacing, _quat
 
 
 def rotation_angle(R: np.ndarray) -> np.ndarray:

@@ -46,11 +46,12 @@ MAX_MAGNITUDE          1e100      the largest absolute value any array input may
                                   angles, twist coordinates): beyond it a norm or a product of
                                   three inputs can overflow float64 (1.8e308) into inf or NaN;
                                   such input is refused, not answered with NaN
-NUMERIC_STOP_RTOL      1e-13      the numerical baseline (:mod:`screwik.baselines.numerical`)
-                                  stops iterating once position error / length_scale and rotation
-                                  error are below this (a few ulps of a unit-size arm: the next
-                                  Newton step could not improve it); it reports *unconverged* if
-                                  the final error exceeds FK_CHECK_RTOL
+NUMERIC_STOP_RTOL      1e-13      the numerical baseline
+                                  (:mod:`screwik.paper.baselines.numerical`) stops iterating once
+                                  position error / length_scale and rotation error are below this
+                                  (a few ulps of a unit-size arm: the next Newton step could not
+                                  improve it); it reports *unconverged* if the final error exceeds
+                                  FK_CHECK_RTOL
 PATH_JUMP_RATIO        0.5        following a path: a step whose detour through the joint-space
                                   midpoint is longer than the step by this × the step's length
                                   (position / length_scale + rotation angle) is a branch change.

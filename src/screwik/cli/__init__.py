@@ -11,8 +11,9 @@ Subcommands
 ``paper``
     The numerical example of Liao et al. (GSK-RB20, eq. (23), Figure 7, eqs. (25)-(26)) and its
     comparison of methods (Table 2, Figure 8, measured on this machine against the baselines of
-    :mod:`screwik.baselines`), as a report made of sections (:data:`PAPER_SECTIONS`); ``--json``,
-    ``--plot DIR`` (Figure 8 as a PNG, with matplotlib), ``--samples N``.
+    :mod:`screwik.paper.baselines`), as the report of :mod:`screwik.paper.report`; ``--json``,
+    ``--plot DIR`` (Figure 8 as a PNG, with matplotlib), ``--samples N``. Only this command (and
+    ``trajectory --paper``) imports :mod:`screwik.paper`, when it runs.
 ``robots``
     The catalog: name, kinematic family, whether ``ik`` solves the arm today, reach in metres,
     description and source.
@@ -34,11 +35,9 @@ Modules
 ``_solutions``
     The IK solution table shared by ``ik`` and ``paper`` (:class:`SolutionRow`, :func:`summarize`).
 ``commands``
-    ``fk``, ``ik`` and ``robots``.
-``report``
-    The ``paper`` report; the paper's numbers themselves are in :mod:`screwik.paper`.
-``trajectory``, ``report_trajectory``
-    ``trajectory``, and its section of the ``paper`` report.
+    ``fk``, ``ik``, ``robots`` and ``paper`` (whose report is :mod:`screwik.paper.report`).
+``trajectory``
+    ``trajectory``.
 """
 
 from __future__ import annotations
@@ -48,11 +47,16 @@ import os
 import sys
 
 from .. import __version__
-from ..paper import PAPER_EQ23_PRINTED, PAPER_ROBOT
-from ._common import CommandLineError, LengthUnit, _finite_float, _Parser
+from ._common import (
+    DEFAULT_ROBOT,
+    DEFAULT_TIMING_SAMPLES,
+    CommandLineError,
+    LengthUnit,
+    _finite_float,
+    _Parser,
+)
 from ._solutions import SolutionRow, match_given, solution_rows, summarize
-from .commands import cmd_fk, cmd_ik, cmd_robots
-from .report import DEFAULT_TIMING_SAMPLES, PAPER_SECTIONS, PaperContext, Section, cmd_paper
+from .commands import cmd_fk, cmd_ik, cmd_paper, cmd_robots
 from .trajectory import add_parser as _add_trajectory_parser
 
 
@@ -69,7 +73,7 @@ def build_parser() -> argparse.ArgumentParser:
     def robot_arg(p: argparse.ArgumentParser) -> None:
         p.add_argument(
             "--robot",
-            default=PAPER_ROBOT,
+            default=DEFAULT_ROBOT,
             help="catalog name (see `screwik robots`) or robot file, .json or .urdf "
             "(default %(default)s)",
         )
@@ -197,12 +201,8 @@ def main(argv: list[str] | None = None) -> int:
 
 
 __all__ = [
-    "PAPER_EQ23_PRINTED",
-    "PAPER_SECTIONS",
     "CommandLineError",
     "LengthUnit",
-    "PaperContext",
-    "Section",
     "SolutionRow",
     "build_parser",
     "main",

@@ -20,6 +20,12 @@ import numpy as np
 #: Millimetres in a metre: catalog robots are in metres, ``--mm`` prints millimetres.
 MM_PER_M = 1000.0
 
+#: The arm of ``--robot`` when none is given: the paper's GSK-RB20 (the catalog's name for it).
+DEFAULT_ROBOT = "gsk-rb20"
+
+#: Timing samples per method of the Figure 8 section of ``screwik paper`` (``--samples``).
+DEFAULT_TIMING_SAMPLES = 300
+
 
 # --------------------------------------------------------------------------------------------
 # Errors and parsing

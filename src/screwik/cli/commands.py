@@ -1,15 +1,18 @@
-"""The commands ``screwik fk``, ``screwik ik`` and ``screwik robots``."""
+"""The commands ``screwik fk``, ``screwik ik``, ``screwik robots`` and ``screwik paper``."""
 
 from __future__ import annotations
 
 import argparse
 import math
 import sys
+from pathlib import Path
 from typing import TYPE_CHECKING, Any, TextIO
 
 import numpy as np
 
 from ._common import (
+    DEFAULT_TIMING_SAMPLES,
+    CommandLineError,
     LengthUnit,
     _dump_json,
     _exactly,
@@ -262,4 +265,36 @@ def cmd_robots(args: argparse.Namespace, out: TextIO) -> int:
         print(f"{e['name']:<{width}}  {e['family']:<15}  {ik}  {e['reach_m']:9.3f}{flag}", file=out)
         print(f"    {e['description']}", file=out)
         print(f"    source: {e['source']}", file=out)
+    return 0
+
+
+# --------------------------------------------------------------------------------------------
+# paper
+# --------------------------------------------------------------------------------------------
+
+
+def cmd_paper(args: argparse.Namespace, out: TextIO) -> int:
+    """``screwik paper``: check ``--samples`` and ``--plot``, then print the paper's report.
+
+    The report is :func:`screwik.paper.report.print_report`; :mod:`screwik.paper` is imported
+    here, when the command runs, so that no other command loads the paper's reproduction.
+    """
+    samples = getattr(args, "samples", DEFAULT_TIMING_SAMPLES)
+    if samples < 1:
+        raise CommandLineError(f"--samples must be >= 1, got {samples}")
+    plot_dir = getattr(args, "plot", None)
+    if plot_dir is not None:
+        from ..plotting import require_matplotlib
+
+        try:
+            require_matplotlib()
+        except ImportError as exc:
+            raise CommandLineError(f"--plot: {exc}") from None
+        if not Path(plot_dir).is_dir():
+            raise CommandLineError(f"--plot: {plot_dir!r} is not a directory")
+    from ..paper.report import print_report
+
+    print_report(
+        out, timing_samples=samples, plot_dir=plot_dir, as_json=getattr(args, "json", False)
+    )
     return 0

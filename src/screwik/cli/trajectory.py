@@ -21,8 +21,8 @@ from typing import Any, TextIO
 
 import numpy as np
 
-from ..paper import PAPER_TIMING_PLATFORM, PAPER_TRAJECTORY_IK_TIME_MS
 from ._common import (
+    DEFAULT_ROBOT,
     MM_PER_M,
     CommandLineError,
     _dump_json,
@@ -89,7 +89,7 @@ def add_parser(sub: Any) -> None:
             "status 1 if a point is not solved exactly inside the limits or the branch changes."
         ),
     )
-    p.add_argument("--robot", default="gsk-rb20", help="catalog name (default %(default)s)")
+    p.add_argument("--robot", default=DEFAULT_ROBOT, help="catalog name (default %(default)s)")
     source = p.add_mutually_exclusive_group(required=True)
     source.add_argument("--paper", action="store_true", help="the paper's task (Table 3)")
     source.add_argument("--waypoints", metavar="FILE", help="CSV or JSON rows of x y z rx ry rz")
@@ -133,10 +133,12 @@ def _units(args: argparse.Namespace, robot: Any) -> Units:
 
 def _waypoints(args: argparse.Namespace, units: Units) -> tuple[np.ndarray, str]:
     """Waypoint poses (M, 4, 4) in the robot's unit and where they come from."""
-    from ..trajectory import paper_waypoints, read_waypoints
+    from ..trajectory import read_waypoints
     from ..trajectory.waypoints import waypoint_poses
 
     if args.paper:  # Table 3 is in mm
+        from ..paper import paper_waypoints
+
         poses = paper_waypoints(metres=False)
         poses[:, :3, 3] /= _mm_per_robot_unit(units)
         return poses, "the paper's Table 3"
@@ -226,8 +228,13 @@ def cmd_trajectory(args: argparse.Namespace, out: TextIO) -> int:
         _dump_json(document, f)
     written.append(out_dir / "trajectory.json")
     if args.plot:
-        from ..trajectory.paper_task import PAPER_STATES
         from ..trajectory.plotting import save_trajectory_figures
+
+        state_names: tuple[str, ...] | None = None
+        if args.paper:
+            from ..paper import PAPER_TABLE3_STATES
+
+            state_names = PAPER_TABLE3_STATES
 
         written.extend(
             save_trajectory_figures(
@@ -235,7 +242,7 @@ def cmd_trajectory(args: argparse.Namespace, out: TextIO) -> int:
                 result,
                 out_dir,
                 degrees=units.angle == "deg",
-                state_names=PAPER_STATES if args.paper else None,
+                state_names=state_names,
                 length_unit=units.per_robot_unit,
                 unit_name=units.length,
             )
@@ -335,6 +342,8 @@ def _json_document(
         "ik_time_ms": ik_seconds * 1e3,
     }
     if args.paper:
+        from ..paper import PAPER_TIMING_PLATFORM, PAPER_TRAJECTORY_IK_TIME_MS
+
         summary["paper_ik_time_ms"] = PAPER_TRAJECTORY_IK_TIME_MS
         summary["paper_platform"] = dict(PAPER_TIMING_PLATFORM)
     if rates is not None:
@@ -425,6 +434,8 @@ def summary_lines(
         lines.append("events: none")
     timing = f"IK time: {ik_seconds * 1e3:.3f} ms for {n} poses (best of {_IK_TIMING_RUNS})"
     if args is not None and args.paper:
+        from ..paper import PAPER_TIMING_PLATFORM, PAPER_TRAJECTORY_IK_TIME_MS
+
         timing += (
             f"; the paper: {PAPER_TRAJECTORY_IK_TIME_MS:.2f} ms for its 55 "
             f"({PAPER_TIMING_PLATFORM['software']}, {PAPER_TIMING_PLATFORM['cpu']})"

@@ -2,7 +2,8 @@
 
 >>> import numpy as np
 >>> from screwik import catalog
->>> from screwik.trajectory import CartesianPath, follow, paper_waypoints
+>>> from screwik.paper import paper_waypoints
+>>> from screwik.trajectory import CartesianPath, follow
 >>> robot = catalog.load("gsk-rb20")
 >>> path = CartesianPath(paper_waypoints())  # Table 3, metres; cubic Bézier through the poses
 >>> result = follow(robot, path.sample(55))  # 55 points, nearest by eq. (27)
@@ -19,16 +20,15 @@ Modules
     Joint velocities and accelerations for a total time and a time law.
 ``waypoints``
     Reading waypoint files (CSV, JSON) of x y z rx ry rz rows.
-``paper_task``
-    The paper's pick-and-place task (Table 3).
 ``plotting``
     Pictures (optional matplotlib): joint angles along a path, the arm at the waypoint states.
+
+The paper's pick-and-place task (Table 3) is :mod:`screwik.paper.task`.
 """
 
 from __future__ import annotations
 
 from .joint_path import JointPath, PathEvent, PathEventAt, follow
-from .paper_task import paper_task, paper_waypoints
 from .path import CartesianPath, PathSamples, PathShape, Spacing
 from .timing import JointRates, TimeLaw, joint_rates
 from .waypoints import read_waypoints
@@ -45,7 +45,5 @@ __all__ = [
     "TimeLaw",
     "follow",
     "joint_rates",
-    "paper_task",
-    "paper_waypoints",
     "read_waypoints",
 ]

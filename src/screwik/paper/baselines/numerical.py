@@ -26,13 +26,13 @@ from typing import TYPE_CHECKING
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from .. import lie
-from ..solutions import IKSolutions
-from ..tolerances import FK_CHECK_RTOL, NUMERIC_STOP_RTOL
+from ... import lie
+from ...solutions import IKSolutions
+from ...tolerances import FK_CHECK_RTOL, NUMERIC_STOP_RTOL
 from ._solutions import Branch, solve_poses
 
 if TYPE_CHECKING:
-    from ..robot import Robot
+    from ...robot import Robot
 
 __all__ = ["NumericalIK"]
 

@@ -1,6 +1,6 @@
 """Denavit–Hartenberg frames of a POE robot: the standard D-H table that the D-H method needs.
 
-The D-H method (:mod:`screwik.baselines.dh`) works in one coordinate frame per link. screwik's
+The D-H method (:mod:`screwik.paper.baselines.dh`) works in one coordinate frame per link. screwik's
 robots are POE models (axes and points at zero joints, :class:`screwik.Robot`), so the frames are
 built from the joint axes by the textbook assignment (Spong, Hutchinson and Vidyasagar, *Robot
 Modeling and Control*, §3.2; the converse of :meth:`screwik.Robot.from_dh`):
@@ -36,11 +36,11 @@ from typing import TYPE_CHECKING
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from .._validation import as_float_array
-from ..tolerances import GEOMETRY_RTOL
+from ..._validation import as_float_array
+from ...tolerances import GEOMETRY_RTOL
 
 if TYPE_CHECKING:
-    from ..robot import Robot
+    from ...robot import Robot
 
 __all__ = ["DHModel", "dh_link_matrices"]
 

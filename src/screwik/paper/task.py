@@ -1,7 +1,7 @@
 """The paper's pick-and-place task ("Practical application of the NIKA-T") as data and one call.
 
 Six poses of Table 3 (initial position, moving to the workpiece, clamping it, moving to the CNC
-machine, avoiding an obstacle, placing it; :data:`screwik.paper.PAPER_TABLE3`, fixed-axis xyz
+machine, avoiding an obstacle, placing it; :data:`~screwik.paper.data.PAPER_TABLE3`, fixed-axis xyz
 angles), a Bézier path through them sampled to 55 points, each solved by NIKA-T and the solution
 nearest the previous one chosen by eq. (27). The arm starts at its home configuration: pose 1 of
 Table 3 is the GSK-RB20's tool pose at zero joints.
@@ -12,15 +12,12 @@ from __future__ import annotations
 import numpy as np
 
 from .._validation import FloatArray
-from ..paper import PAPER_ROBOT, PAPER_TABLE3, PAPER_TABLE3_STATES, PAPER_TRAJECTORY_POINTS
 from ..poses import pose_from_xyz_fixed
-from .joint_path import JointPath, follow
-from .path import CartesianPath, PathSamples, PathShape, Spacing
+from ..trajectory.joint_path import JointPath, follow
+from ..trajectory.path import CartesianPath, PathSamples, PathShape, Spacing
+from .data import PAPER_ROBOT, PAPER_TABLE3, PAPER_TRAJECTORY_POINTS
 
-__all__ = ["PAPER_STATES", "paper_task", "paper_waypoints"]
-
-#: What each waypoint of the task is (the paragraph after Table 3).
-PAPER_STATES = PAPER_TABLE3_STATES
+__all__ = ["paper_task", "paper_waypoints"]
 
 _MM_PER_M = 1000.0
 

@@ -8,8 +8,8 @@ from typing import NamedTuple
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from .._validation import as_float_array, as_poses
-from ..solutions import LEAST_SQUARES, N_FLAGS, SINGULAR, UNCONVERGED, VALID, IKSolutions
+from ..._validation import as_float_array, as_poses
+from ...solutions import LEAST_SQUARES, N_FLAGS, SINGULAR, UNCONVERGED, VALID, IKSolutions
 from ._vectors import wrap
 
 

@@ -15,7 +15,7 @@ closed form without extraneous roots, wrist singularity handled. That is the cla
 (Paul-style) solution of the Puma, written out here for any arm whose D-H table has the PUMA560
 structure — the paper's GSK-RB20 and the other offset-wrist arms of the catalog:
 
-* the D-H frames are built from the POE model (:class:`~screwik.baselines.dh_frames.DHModel`);
+* the D-H frames are built from the POE model (:class:`~screwik.paper.baselines.dh_frames.DHModel`);
 * T_06 = T_base_frame0ᵀ-style inverses of the fixed frames applied to the target (transposes, no
   4 × 4 inversion); its translation is the wrist centre o_4 = o_5 = o_6 (a_4 = a_5 = d_5 = d_6 = 0);
 * three position equations: with p the wrist centre and
@@ -50,15 +50,15 @@ from typing import TYPE_CHECKING
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from ..families import Family, require
-from ..solutions import IKSolutions
-from ..tolerances import GEOMETRY_RTOL, SINGULAR_RTOL, SOLVE_RTOL
+from ...families import Family, require
+from ...solutions import IKSolutions
+from ...tolerances import GEOMETRY_RTOL, SINGULAR_RTOL, SOLVE_RTOL
 from ._paden_kahan import trig_roots
 from ._solutions import Branch, solve_poses
 from .dh_frames import DHModel
 
 if TYPE_CHECKING:
-    from ..robot import Robot
+    from ...robot import Robot
 
 __all__ = ["DHMethod"]
 

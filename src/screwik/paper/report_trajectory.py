@@ -9,7 +9,12 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from ..paper import PAPER_TIMING_PLATFORM, PAPER_TRAJECTORY_IK_TIME_MS, PAPER_TRAJECTORY_POINTS
+from .data import (
+    PAPER_TABLE3_STATES,
+    PAPER_TIMING_PLATFORM,
+    PAPER_TRAJECTORY_IK_TIME_MS,
+    PAPER_TRAJECTORY_POINTS,
+)
 
 if TYPE_CHECKING:
     from .report import PaperContext, Section
@@ -35,9 +40,9 @@ def _best_time(fn: object, runs: int = _TIMING_RUNS) -> tuple[float, int]:
 
 def section_trajectory(ctx: PaperContext) -> Section:
     """The path through Table 3, its 55 points solved and followed by eq. (27), and the time."""
-    from ..trajectory import CartesianPath, follow, paper_waypoints
-    from ..trajectory.paper_task import PAPER_STATES
+    from ..trajectory import CartesianPath, follow
     from .report import Section
+    from .task import paper_waypoints
 
     robot, unit = ctx.robot, ctx.unit
     waypoints = paper_waypoints()
@@ -55,7 +60,7 @@ def section_trajectory(ctx: PaperContext) -> Section:
     worst_p = float(np.nanmax(result.position_error))
     worst_r = float(np.nanmax(result.rotation_error))
     lines = [
-        "Table 3's six poses (" + ", ".join(PAPER_STATES) + ")",
+        "Table 3's six poses (" + ", ".join(PAPER_TABLE3_STATES) + ")",
         f"path: piecewise cubic Bézier through the poses (the paper: 'to interpolate these "
         f"reference points'), quaternion orientation, {len(result)} points, "
         f"length {path.length * unit.per_robot_unit:.1f} {unit.name}",

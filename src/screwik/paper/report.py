@@ -1,11 +1,13 @@
-"""``screwik paper``: the numerical example of Liao et al. as a report made of sections.
+"""The report ``screwik paper`` prints: the numerical example of Liao et al., section by section.
 
-The paper's numbers come from :mod:`screwik.paper`; each section compares the library with them.
+The paper's numbers come from :mod:`screwik.paper.data`; each section (:data:`PAPER_SECTIONS`)
+compares the library with them and returns its text lines and its JSON data, and
+:func:`print_report` prints them. The command's options are read and checked in
+:mod:`screwik.cli`.
 """
 
 from __future__ import annotations
 
-import argparse
 import math
 from collections.abc import Callable
 from dataclasses import dataclass, field
@@ -14,7 +16,36 @@ from typing import Any, TextIO
 
 import numpy as np
 
-from ..paper import (
+from ..cli._common import (
+    DEFAULT_TIMING_SAMPLES,
+    LengthUnit,
+    _dump_json,
+    _fmt_row,
+    _format_pose,
+    _json_float,
+    _json_list,
+    _length_unit,
+    _load_robot,
+    _pose_in_unit,
+    _position_angle_lines,
+    _xyz_deg,
+)
+from ..cli._solutions import (
+    _row_json,
+    _solution_table,
+    _summary_json,
+    _summary_lines,
+    match_given,
+    solution_rows,
+    summarize,
+)
+from .baselines.compare import (
+    comparison_methods,
+    find_reference,
+    machine_description,
+    time_methods,
+)
+from .data import (
     PAPER_EQ23_PRINTED,
     PAPER_FK_ERROR_BOUND_MM,
     PAPER_FK_TIME_MS,
@@ -29,33 +60,7 @@ from ..paper import (
     paper_table2_angles,
     paper_table2_errors,
 )
-from ._common import (
-    CommandLineError,
-    LengthUnit,
-    _dump_json,
-    _fmt_row,
-    _format_pose,
-    _json_float,
-    _json_list,
-    _length_unit,
-    _load_robot,
-    _pose_in_unit,
-    _position_angle_lines,
-    _xyz_deg,
-)
-from ._solutions import (
-    _row_json,
-    _solution_table,
-    _summary_json,
-    _summary_lines,
-    match_given,
-    solution_rows,
-    summarize,
-)
 from .report_trajectory import section_trajectory
-
-#: Timing samples per method of the Figure 8 section (``screwik paper --samples``).
-DEFAULT_TIMING_SAMPLES = 300
 
 
 @dataclass(frozen=True)
@@ -218,23 +223,19 @@ def section_ik(ctx: PaperContext) -> Section:
 #: Method notes of Table 2 and Figure 8: the reference each comparison method follows.
 _METHOD_SOURCES = {
     "NIKA-T": "the paper; screwik.solvers.offset_wrist",
-    "G-PK": "ref. [22], Zhao et al. 2018; screwik.baselines.gpk",
-    "DQ": "ref. [25], Sariyildiz and Temeltas 2009; screwik.baselines.dual_quaternion",
-    "DH": "ref. [18], Liu et al. 2013; screwik.baselines.dh",
-    "LM": "numerical baseline (not in the paper); screwik.baselines.numerical",
+    "G-PK": "ref. [22], Zhao et al. 2018; screwik.paper.baselines.gpk",
+    "DQ": "ref. [25], Sariyildiz and Temeltas 2009; screwik.paper.baselines.dual_quaternion",
+    "DH": "ref. [18], Liu et al. 2013; screwik.paper.baselines.dh",
+    "LM": "numerical baseline (not in the paper); screwik.paper.baselines.numerical",
 }
 
 
 def _comparison_methods(ctx: PaperContext) -> list[Any]:
-    from ..baselines.compare import comparison_methods
-
     return comparison_methods(ctx.robot)
 
 
 def section_table2(ctx: PaperContext) -> Section:
     """Table 2: the reference solution as each method finds it, beside the paper's values."""
-    from ..baselines.compare import find_reference
-
     unit = ctx.unit
     methods = _comparison_methods(ctx)
     found = find_reference(ctx.robot, methods, ctx.T, ctx.q)
@@ -310,8 +311,6 @@ def _paper_platform() -> str:
 
 def section_figure8(ctx: PaperContext) -> Section:
     """Figure 8: FK and IK time per method here, the ratios to NIKA-T beside the paper's."""
-    from ..baselines.compare import machine_description, time_methods
-
     methods = _comparison_methods(ctx)
     timings = time_methods(methods, ctx.q, ctx.T, samples=ctx.timing_samples)
     machine = machine_description()
@@ -361,10 +360,10 @@ def section_figure8(ctx: PaperContext) -> Section:
         "",
         "what each time includes: NIKA-T is screwik's robot.ik / robot.fk (input checks, the",
         "numba-compiled kernels, the result object); the IK of G-PK, DQ, DH and LM and the FK of",
-        "DQ and DH are plain-Python/NumPy reference implementations (screwik.baselines) run by the",
-        "interpreter, input checks included (G-PK's and LM's FK is robot.fk, the POE of NIKA-T);",
-        "the paper's times are MATLAB's. The ratios to NIKA-T compare compiled with interpreted",
-        "code; the ratios among G-PK, DQ and DH compare like with like.",
+        "DQ and DH are plain-Python/NumPy reference implementations (screwik.paper.baselines) run",
+        "by the interpreter, input checks included (G-PK's and LM's FK is robot.fk, the POE of",
+        "NIKA-T); the paper's times are MATLAB's. The ratios to NIKA-T compare compiled with",
+        "interpreted code; the ratios among G-PK, DQ and DH compare like with like.",
     ]
     data = {
         "samples": ctx.timing_samples,
@@ -413,30 +412,34 @@ def _section_key(section: Section) -> str:
     return section.key or section.title
 
 
-def cmd_paper(args: argparse.Namespace, out: TextIO) -> int:
-    """``screwik paper``: the numerical example of Liao et al., section by section."""
-    from ..baselines.compare import machine_description
+def print_report(
+    out: TextIO,
+    *,
+    timing_samples: int = DEFAULT_TIMING_SAMPLES,
+    plot_dir: str | Path | None = None,
+    as_json: bool = False,
+) -> None:
+    """Run every section of :data:`PAPER_SECTIONS` and print the report to ``out``.
 
-    samples = getattr(args, "samples", DEFAULT_TIMING_SAMPLES)
-    if samples < 1:
-        raise CommandLineError(f"--samples must be >= 1, got {samples}")
-    plot_dir = getattr(args, "plot", None)
-    if plot_dir is not None:
-        from ..plotting import require_matplotlib
-
-        try:
-            require_matplotlib()
-        except ImportError as exc:
-            raise CommandLineError(f"--plot: {exc}") from None
-        if not Path(plot_dir).is_dir():
-            raise CommandLineError(f"--plot: {plot_dir!r} is not a directory")
-    ctx = paper_context(samples)
+    Parameters
+    ----------
+    out : text stream
+        Where the report goes.
+    timing_samples : int, default 300
+        Samples per method of the timing section (Figure 8), at least 1.
+    plot_dir : str or Path, optional
+        An existing directory: Figure 8 is also written there as ``figure8.png`` (needs
+        matplotlib, the extra ``plot``).
+    as_json : bool, default False
+        Print one JSON document (each section's data) instead of the text.
+    """
+    ctx = paper_context(timing_samples)
     sections = [section(ctx) for section in PAPER_SECTIONS]
     plot_path = None
     if plot_dir is not None:
         plot_path = _plot_figure8(sections, Path(plot_dir))
     machine = machine_description()
-    if getattr(args, "json", False):
+    if as_json:
         _dump_json(
             {
                 "report": "screwik paper",
@@ -450,7 +453,7 @@ def cmd_paper(args: argparse.Namespace, out: TextIO) -> int:
             },
             out,
         )
-        return 0
+        return
     print(f"screwik paper: the numerical example of {PAPER_CITATION}", file=out)
     print(f"run on: {_machine_line(machine)}", file=out)
     for number, result in enumerate(sections, start=1):
@@ -462,7 +465,6 @@ def cmd_paper(args: argparse.Namespace, out: TextIO) -> int:
     if plot_path is not None:
         print(file=out)
         print(f"Figure 8 written to {plot_path}", file=out)
-    return 0
 
 
 def _plot_figure8(sections: list[Section], directory: Path) -> Path:

@@ -5,7 +5,7 @@ with offset joint based on screw theory". Every constant names where in the pape
 (equation, table, figure or section) and keeps the paper's numbers as printed; where the paper
 contradicts itself, the docstring says so rather than correcting the number (two small functions
 read Table 2 with its one known typo undone, and say so). ``screwik paper``
-(:mod:`screwik.cli.report`) compares the library against these; the tests use them as references.
+(:mod:`screwik.paper.report`) compares the library against these; the tests use them as references.
 
 Lengths are millimetres and angles degrees, as in the paper; times are milliseconds (the paper
 prints seconds).

@@ -15,7 +15,7 @@ moment R m + t × R l.
 
 References: J. M. McCarthy, *Introduction to Theoretical Kinematics* (1990), ch. 7 (dual
 quaternions, the screw of a line); the same formulas as used by Sariyildiz and Temeltas
-(:mod:`screwik.baselines.dual_quaternion`).
+(:mod:`screwik.paper.baselines.dual_quaternion`).
 """
 
 from __future__ import annotations

@@ -46,9 +46,9 @@ from typing import TYPE_CHECKING
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from ..families import Family, common_point, require
-from ..solutions import IKSolutions
-from ..tolerances import SINGULAR_RTOL, SOLVE_RTOL
+from ...families import Family, common_point, require
+from ...solutions import IKSolutions
+from ...tolerances import SINGULAR_RTOL, SOLVE_RTOL
 from ._paden_kahan import sp1, sp2
 from ._solutions import Branch, solve_poses
 from ._vectors import (
@@ -67,7 +67,7 @@ from ._vectors import (
 )
 
 if TYPE_CHECKING:
-    from ..robot import Robot
+    from ...robot import Robot
 
 __all__ = ["GeometricPK"]
 

@@ -1,4 +1,4 @@
-"""Plain-Python 3-vectors (tuples of floats) for the reference methods of :mod:`screwik.baselines`.
+"""Plain-Python 3-vectors (tuples of floats) for the methods of :mod:`screwik.paper.baselines`.
 
 The baselines work one pose at a time on a handful of 3-vectors. Tuples and ``math`` cost a
 fraction of a microsecond per operation where NumPy's small-array calls cost about a microsecond

@@ -4,8 +4,8 @@ Liao et al. ("Experiment and verification") solve the pose of eq. (23) with NIKA
 published methods, report the "first group" solution each finds (Table 2) and the time of each
 method's forward and inverse kinematics (Figure 8, MATLAB R2015a on an Intel i5-3337U). This
 module does the same with screwik's NIKA-T (:meth:`screwik.Robot.ik`, compiled by numba) and the
-reference implementations of :mod:`screwik.baselines` (plain Python and NumPy), plus the numerical
-baseline, all on the same machine in one run:
+reference implementations of :mod:`screwik.paper.baselines` (plain Python and NumPy), plus the
+numerical baseline, all on the same machine in one run:
 
 * :func:`comparison_methods` — the methods and their FK, by the paper's names;
 * :func:`find_reference` — for each method, its solution nearest the reference joints, the joint
@@ -31,15 +31,15 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 from numpy.typing import NDArray
 
-from ..lie import pose_error
+from ...lie import pose_error
 from .dh import DHMethod
 from .dual_quaternion import DualQuaternionMethod
 from .gpk import GeometricPK
 from .numerical import NumericalIK
 
 if TYPE_CHECKING:
-    from ..robot import Robot
-    from ..solutions import IKSolutions
+    from ...robot import Robot
+    from ...solutions import IKSolutions
 
 __all__ = [
     "FoundSolution",

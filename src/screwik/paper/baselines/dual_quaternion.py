@@ -18,7 +18,7 @@ dual quaternion built from the Plücker coordinates (direction, moment) of its a
 kinematics is the product of these dual quaternions (screw theory, two frames only), and the
 inverse kinematics is reduced to Paden–Kahan subproblems whose points and lines are moved with
 dual-quaternion algebra. That is what this module does, for the offset-wrist family
-(:mod:`screwik.baselines._dq` holds the algebra):
+(:mod:`screwik.paper.baselines._dq` holds the algebra):
 
 * forward kinematics σ(q) = σ1(q1) ⋯ σ6(q6) σ_M, σ_i(θ) = cos(θ/2) + sin(θ/2)(ω_i + ε m_i),
   m_i = p_i × ω_i, σ_M the home pose;
@@ -34,7 +34,7 @@ dual-quaternion algebra. That is what this module does, for the offset-wrist fam
   and 5, subproblem 2 on the line directions (two solutions);
 * θ6: subproblem 1 on a point off axis 6 moved by (σ4 σ5)⁻¹ σ_w = σ6.
 
-The subproblems are the classic Paden–Kahan formulas (:mod:`screwik.baselines._paden_kahan`).
+The subproblems are the classic Paden–Kahan formulas (:mod:`screwik.paper.baselines._paden_kahan`).
 Departures, knowingly: the cited paper's robot is not this family's general member and its
 θ1 step is not known; the θ1 step above (the lateral offset kept by the parallel axes 2 and 3)
 is the one this family needs. At the wrist singularity (axes 4 and 6 aligned) θ4 is the seed's;
@@ -52,10 +52,10 @@ from typing import TYPE_CHECKING
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from .._validation import as_float_array
-from ..families import Family, common_point, require
-from ..solutions import IKSolutions
-from ..tolerances import SINGULAR_RTOL, SOLVE_RTOL
+from ..._validation import as_float_array
+from ...families import Family, common_point, require
+from ...solutions import IKSolutions
+from ...tolerances import SINGULAR_RTOL, SOLVE_RTOL
 from ._dq import (
     DualQuaternion,
     dq_conj,
@@ -71,7 +71,7 @@ from ._solutions import Branch, solve_poses
 from ._vectors import Vec, add, cross, dot, norm, perpendicular, reject, rotate, sub, vec
 
 if TYPE_CHECKING:
-    from ..robot import Robot
+    from ...robot import Robot
 
 __all__ = ["DualQuaternionMethod"]
 
