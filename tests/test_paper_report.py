@@ -144,7 +144,8 @@ def test_plot_writes_figure8_or_says_what_is_missing(
 
 
 def test_figure8_png_with_the_agg_canvas(report: dict, tmp_path: Path) -> None:
-    from screwik.plotting import MATPLOTLIB_HINT, figure8_png
+    from screwik.paper.figure8 import figure8_png
+    from screwik.plotting import MATPLOTLIB_HINT
 
     methods = section(report, "figure8")["methods"]
     if not has_matplotlib():

@@ -29,6 +29,8 @@ Modules
 ``report``, ``report_trajectory``
     The sections of the ``screwik paper`` report (:data:`PAPER_SECTIONS`) and
     :func:`print_report`; the command's options are read in :mod:`screwik.cli`.
+``figure8``
+    Figure 8 (time per method) beside this machine's timings, as a PNG (``--plot``).
 """
 
 from __future__ import annotations
@@ -55,6 +57,7 @@ from .data import (
     paper_table2_angles,
     paper_table2_errors,
 )
+from .figure8 import figure8_png
 from .report import PAPER_SECTIONS, PaperContext, Section, paper_context, print_report
 from .task import paper_task, paper_waypoints
 
@@ -84,6 +87,7 @@ __all__ = [
     "NumericalIK",
     "PaperContext",
     "Section",
+    "figure8_png",
     "paper_context",
     "paper_table2_angles",
     "paper_table2_errors",

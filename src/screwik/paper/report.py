@@ -60,6 +60,7 @@ from .data import (
     paper_table2_angles,
     paper_table2_errors,
 )
+from .figure8 import figure8_png
 from .report_trajectory import section_trajectory
 
 
@@ -468,8 +469,6 @@ def print_report(
 
 
 def _plot_figure8(sections: list[Section], directory: Path) -> Path:
-    from ..plotting import figure8_png
-
     figure8 = next(r for r in sections if r.key == "figure8")
     return figure8_png(
         figure8.data["methods"],
