@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import json
 import struct
+import subprocess
 import sys
 from pathlib import Path
 
@@ -196,3 +197,39 @@ def test_text_report_has_the_comparison(capsys: pytest.CaptureFixture[str]) -> N
     for name in METHODS:
         assert f"\n{name:<7} here" in out
     assert "368.980" in out and "122.58" in out  # DH's IK time (ms) and ratio to NIKA-T's
+
+
+#: Run in a fresh interpreter: the modules of screwik.paper that ``import screwik`` and then the
+#: given commands have loaded.
+_PAPER_MODULES_AFTER = """
+import contextlib, io, sys
+import screwik, screwik.solvers, screwik.trajectory
+from screwik.cli import main
+with contextlib.redirect_stdout(io.StringIO()):
+    for argv in sys.argv[1:]:
+        main(argv.split())
+print(" ".join(sorted(m for m in sys.modules if m.startswith("screwik.paper"))))
+"""
+
+
+def test_only_the_paper_command_loads_the_paper_package() -> None:
+    """The library and the commands fk, ik and robots never import screwik.paper; paper does."""
+
+    def loaded(*commands: str) -> str:
+        proc = subprocess.run(
+            [sys.executable, "-c", _PAPER_MODULES_AFTER, *commands],
+            capture_output=True,
+            text=True,
+            check=True,
+        )
+        return proc.stdout.strip()
+
+    assert loaded("fk --deg 1 2 3 4 5 6", "ik --from-joints-deg 1 2 3 4 5 6", "robots") == ""
+    assert "screwik.paper.report" in loaded("paper --samples 1").split()
+
+
+def test_the_commands_default_robot_is_the_papers() -> None:
+    from screwik.cli._common import DEFAULT_ROBOT
+    from screwik.paper import PAPER_ROBOT
+
+    assert DEFAULT_ROBOT == PAPER_ROBOT
