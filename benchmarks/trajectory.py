@@ -17,7 +17,7 @@ noise) and garbage collection off; best and median reported:
 * path: ``CartesianPath(Table 3)`` and ``.sample(55)``;
 * IK: ``robot.ik(T_55)``, the batched call;
 * follow: :func:`follow` on the 55 samples (IK + selection + checks);
-* whole task: path + follow, what ``screwik.trajectory.paper_task`` does minus loading the robot.
+* whole task: path + follow, what ``screwik.paper.paper_task`` does minus loading the robot.
 
 Writes a markdown table to ``benchmarks/trajectory_results.md`` (``--output``).
 """
