@@ -9,12 +9,14 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
+from ..trajectory import CartesianPath, follow
 from .data import (
     PAPER_TABLE3_STATES,
     PAPER_TIMING_PLATFORM,
     PAPER_TRAJECTORY_IK_TIME_MS,
     PAPER_TRAJECTORY_POINTS,
 )
+from .task import paper_waypoints
 
 if TYPE_CHECKING:
     from .report import PaperContext, Section
@@ -40,9 +42,7 @@ def _best_time(fn: object, runs: int = _TIMING_RUNS) -> tuple[float, int]:
 
 def section_trajectory(ctx: PaperContext) -> Section:
     """The path through Table 3, its 55 points solved and followed by eq. (27), and the time."""
-    from ..trajectory import CartesianPath, follow
-    from .report import Section
-    from .task import paper_waypoints
+    from .report import Section  # here: report imports this module
 
     robot, unit = ctx.robot, ctx.unit
     waypoints = paper_waypoints()

@@ -13,8 +13,7 @@ import numpy as np
 
 from .._validation import FloatArray
 from ..poses import pose_from_xyz_fixed
-from ..trajectory.joint_path import JointPath, follow
-from ..trajectory.path import CartesianPath, PathSamples, PathShape, Spacing
+from ..trajectory import CartesianPath, JointPath, PathSamples, PathShape, Spacing, follow
 from .data import PAPER_ROBOT, PAPER_TABLE3, PAPER_TRAJECTORY_POINTS
 
 __all__ = ["paper_task", "paper_waypoints"]
