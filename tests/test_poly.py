@@ -337,21 +337,24 @@ def test_fast_quartic_agrees_with_the_isolation(touch: float) -> None:
     """Wherever the fast path certifies its answer, the isolation (an independent algorithm:
     derivative brackets, safeguarded Newton) finds as many roots, and both are within the
     roots' condition bound (exact signs); the fast path certifies most regular quartics."""
-    from screwik._poly import _all_roots, _quartic_fast
+    from screwik._poly import FAST_PATH, ISOLATION_PATH, _roots_by_path
 
     rng = np.random.default_rng(2026)
     for name, batch in _quartic_families(rng, 1500).items():
+        scaled = np.array([_scaled(coefficients)[::-1] for coefficients in batch])  # highest first
+        fast_roots, fast_count = _roots_by_path(scaled, touch, FAST_PATH)  # −1: not certified
+        want_roots, want_count = _roots_by_path(scaled, touch, ISOLATION_PATH)
         certified = 0
-        for coefficients in batch:
-            c = _scaled(coefficients)
-            ok, count, roots = _quartic_fast(c, touch)
-            if not ok:
+        for c, roots, count, want, want_r in zip(
+            scaled, fast_roots, fast_count, want_count, want_roots, strict=True
+        ):
+            if count < 0:
                 continue
             certified += 1
-            want, want_roots, _, _ = _all_roots(c, 4, touch)
-            assert count == want, (name, coefficients, roots, want_roots)
+            assert count == want, (name, c, roots, want_r)
+            assert np.all(np.isnan(roots[count:])), roots
             for r in roots[:count]:
-                assert_root_within(np.array(c[::-1]), float(r))
+                assert_root_within(c, float(r))
         assert certified >= {"near double": 150, "near-real pair": 100}.get(name, 600), name
 
 

@@ -32,6 +32,7 @@
 #include <pthread.h>
 
 #include "kernels.h"
+#include "poly.h"
 
 enum { N_FLAGS_MAX = 8 };
 
@@ -404,6 +405,63 @@ solve_many(PyObject *self, PyObject *const *args, Py_ssize_t nargs)
     Py_RETURN_NONE;
 }
 
+/* real_roots(coefficients, touch, roots, count, path): every real root of each polynomial of
+ * degree ≤ 4, the C kernel of poly.h behind screwik._poly.real_roots (which checks the input and
+ * owns the messages). coefficients (n, 5) highest degree first, roots (n, 4) float64 and count
+ * (n,) intp, all C-contiguous, the outputs writable; touch >= 0; path a POLY_PATH_* of poly.h (0
+ * the kernel; 1 and 2 its two algorithms alone, for the tests). The GIL is released. */
+static PyObject *
+real_roots(PyObject *self, PyObject *const *args, Py_ssize_t nargs)
+{
+    (void)self;
+    if (nargs != 5) {
+        PyErr_SetString(PyExc_TypeError,
+                        "real_roots(coefficients, touch, roots, count, path) takes 5 arguments");
+        return NULL;
+    }
+    npy_intp any5[2] = {-1, 5};
+    if (check_array(args[0], "coefficients", NPY_DOUBLE, 2, any5, 0) < 0) {
+        return NULL;
+    }
+    npy_intp n = PyArray_DIM((PyArrayObject *)args[0], 0);
+    double touch = PyFloat_AsDouble(args[1]);
+    if (touch == -1.0 && PyErr_Occurred()) {
+        return NULL;
+    }
+    if (!(touch >= 0.0)) {
+        PyErr_SetString(PyExc_ValueError, "touch must be a number >= 0");
+        return NULL;
+    }
+    npy_intp roots_shape[2] = {n, 4}, count_shape[1] = {n};
+    if (check_array(args[2], "roots", NPY_DOUBLE, 2, roots_shape, 1) < 0
+        || check_array(args[3], "count", NPY_INTP, 1, count_shape, 1) < 0) {
+        return NULL;
+    }
+    long path = PyLong_AsLong(args[4]);
+    if (path == -1 && PyErr_Occurred()) {
+        return NULL;
+    }
+    if (path < POLY_PATH_KERNEL || path > POLY_PATH_ISOLATION) {
+        PyErr_SetString(PyExc_ValueError, "path must be 0, 1 or 2");
+        return NULL;
+    }
+    const double *a = (const double *)PyArray_DATA((PyArrayObject *)args[0]);
+    double *roots = (double *)PyArray_DATA((PyArrayObject *)args[2]);
+    npy_intp *count = (npy_intp *)PyArray_DATA((PyArrayObject *)args[3]);
+    Py_BEGIN_ALLOW_THREADS
+    for (npy_intp i = 0; i < n; i++) {
+        const double *ai = a + 5 * i;
+        const double c[5] = {ai[4], ai[3], ai[2], ai[1], ai[0]};
+        poly_roots r = real_roots_path(c, touch, (int)path);
+        count[i] = r.count;
+        for (int j = 0; j < 4; j++) {
+            roots[4 * i + j] = r.roots[j];
+        }
+    }
+    Py_END_ALLOW_THREADS
+    Py_RETURN_NONE;
+}
+
 /* kernels: {name: (address, K)} of every compiled family kernel (kernels.c). */
 static PyObject *
 kernel_table(void)
@@ -431,6 +489,8 @@ static PyMethodDef methods[] = {
      "solve(address, params, T, K, seed) -> IKSolutions, or NotImplemented for another input."},
     {"solve_many", (PyCFunction)(void (*)(void))solve_many, METH_FASTCALL,
      "solve_many(address, params, T, seed, q, flags, deviation, status, n_threads): a batch."},
+    {"real_roots", (PyCFunction)(void (*)(void))real_roots, METH_FASTCALL,
+     "real_roots(coefficients, touch, roots, count, path): the real roots of polynomials."},
     {NULL, NULL, 0, NULL},
 };
 

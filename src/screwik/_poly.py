@@ -39,8 +39,9 @@ double root, a tiny root beside a large one that Ferrari's shift cancels, a fail
 left to the isolation, which decides. So the fast path never changes how many roots are found,
 only the last bits of a root, within its condition number.
 
-:func:`real_roots_kernel` is the compiled entry the subproblems call; :func:`real_roots` is the
-batched NumPy face, with coefficients highest degree first as :func:`numpy.roots` takes them.
+:func:`real_roots_kernel` is the numba entry the numba subproblems still call; the C kernel is
+``src/screwik/_core/poly.h`` (the same algorithm), and :func:`real_roots`, the batched NumPy face
+with coefficients highest degree first as :func:`numpy.roots` takes them, calls it.
 """
 
 from __future__ import annotations
@@ -52,6 +53,7 @@ import numpy as np
 from numba import njit
 from numpy.typing import ArrayLike, NDArray
 
+from . import _onepose
 from . import _vec3 as v3
 from ._validation import as_float_array
 from .tolerances import ROOT_TOUCH_RTOL
@@ -568,13 +570,21 @@ def real_roots_kernel(c0, c1, c2, c3, c4, touch):
 # --------------------------------------------------------------------------------------------
 
 
-@_jit
-def _roots_loop(coefficients, touch, roots, count):
-    for i in range(coefficients.shape[0]):
-        a = coefficients[i]
-        count[i], r = real_roots_kernel(a[4], a[3], a[2], a[1], a[0], touch)
-        for j in range(4):
-            roots[i, j] = r[j]
+#: The paths of the C kernel (poly.h: POLY_PATH_*): both algorithms (the fast path, then the
+#: isolation when it does not certify), the fast path alone (count −1 where it does not certify),
+#: the isolation alone. The last two are for the tests, which compare the two algorithms.
+KERNEL_PATH, FAST_PATH, ISOLATION_PATH = 0, 1, 2
+
+
+def _roots_by_path(
+    coefficients: NDArray[np.float64], touch: float, path: int
+) -> tuple[NDArray[np.float64], NDArray[np.intp]]:
+    """The C kernel on coefficients (n, 5), highest degree first: (roots (n, 4), count (n,))."""
+    a = np.ascontiguousarray(coefficients, dtype=np.float64)
+    roots = np.empty((a.shape[0], MAX_DEGREE))
+    count = np.empty(a.shape[0], dtype=np.intp)
+    _onepose.real_roots(a, touch, roots, count, path)
+    return roots, count
 
 
 @dataclass(frozen=True)
@@ -629,7 +639,5 @@ def real_roots(coefficients: ArrayLike, touch_rtol: float = ROOT_TOUCH_RTOL) -> 
     batch = arr.shape[:-1]
     flat = np.zeros((int(np.prod(batch, dtype=np.intp)), MAX_DEGREE + 1))
     flat[:, MAX_DEGREE + 1 - arr.shape[-1] :] = arr.reshape(-1, arr.shape[-1])
-    roots = np.empty((flat.shape[0], MAX_DEGREE))
-    count = np.empty(flat.shape[0], dtype=np.intp)
-    _roots_loop(flat, float(touch_rtol), roots, count)
+    roots, count = _roots_by_path(flat, float(touch_rtol), KERNEL_PATH)
     return PolynomialRoots(roots.reshape(*batch, MAX_DEGREE), count.reshape(batch))
