@@ -6,7 +6,9 @@ just-in-time compilation at run time. A machine without a C compiler installs fr
 (built per platform, see the README's design notes); from source it cannot install.
 
 ``src/screwik/_core/tolerances.h`` is written here from ``screwik/tolerances.py``, the one place
-tolerances live, so that the C kernels and Python read the same numbers.
+tolerances live, so that the C kernels and Python read the same numbers; likewise
+``_core/<family>_fields.h`` from a family's ``_FIELDS`` (the layout of the packed parameter vector
+its Python module writes), so that its C kernel reads the fields where Python put them.
 """
 
 import ast
@@ -38,7 +40,45 @@ def write_tolerances_header() -> None:
         header.write_text(text)
 
 
+#: The families whose C kernel reads a packed parameter vector laid out by the literal tuple
+#: ``_FIELDS`` of ``(name, size)`` in ``screwik/solvers/<family>.py``.
+FIELD_FAMILIES = ("spherical_wrist",)
+
+
+def write_fields_header(family: str) -> None:
+    """``_core/<family>_fields.h``: the offset of each field of ``_FIELDS`` in the packed vector,
+    named as the Python module names it (the field's name in capitals), and the total size."""
+    tree = ast.parse((HERE / "src" / "screwik" / "solvers" / f"{family}.py").read_text())
+    fields = None
+    for node in tree.body:
+        if isinstance(node, ast.Assign) and [getattr(t, "id", None) for t in node.targets] == [
+            "_FIELDS"
+        ]:
+            fields = ast.literal_eval(node.value)
+    if fields is None:
+        raise RuntimeError(f"screwik/solvers/{family}.py has no literal _FIELDS")
+    guard = f"SCREWIK_{family.upper()}_FIELDS_H"
+    lines = [
+        f"/* Written by setup.py from _FIELDS of screwik/solvers/{family}.py: where each field of",
+        " * the packed parameter vector starts. */",
+        f"#ifndef {guard}",
+        f"#define {guard}",
+        "enum {",
+    ]
+    offset = 0
+    for name, size in fields:
+        lines.append(f"    {name.upper()} = {offset}, /* {name}: {size} */")
+        offset += size
+    lines += [f"    {family.upper()}_N_PARAMS = {offset}", "};", "#endif"]
+    text = "\n".join(lines) + "\n"
+    header = CORE / f"{family}_fields.h"
+    if not header.exists() or header.read_text() != text:
+        header.write_text(text)
+
+
 write_tolerances_header()
+for family in FIELD_FAMILIES:
+    write_fields_header(family)
 
 setup(
     ext_modules=[

@@ -354,22 +354,43 @@ def test_degenerate_arms_refused(change: str, needle: str) -> None:
         SphericalWristSolver(bad)
 
 
-def test_kernels_compile_once() -> None:
-    """Poses of any layout reach the kernels as one array type (each specialisation costs
-    seconds of compilation)."""
-    from screwik.solvers import spherical_wrist as sw
+def test_every_input_layout_is_solved_by_the_one_c_kernel() -> None:
+    """Poses and seeds of any layout, one pose or a batch, reach the one compiled kernel
+    "spherical_wrist" (no per-layout compilation), each bit for bit the answer of C-contiguous
+    input, one pose equal to its row of the batch. The wrist centre on axis 1 (θ1 free) and
+    θ5 = 0 on the first pose (θ4 free where the wrist axes 4, 6 then align), so that the seed is
+    read."""
+    from screwik.solvers import _base
 
-    robot = make_arm("meet12")
-    solver = solver_of(robot)
-    T = robot.fk(np.zeros((3, 6)))
-    for poses in (T[0], np.asfortranarray(T[0]), T, np.asfortranarray(T)):
-        solver.solve(poses, np.zeros(6))
-    # The one-pose kernel: compiled once for its C face (T C-contiguous), or loaded with it from
-    # the cache (0); the Python face's entry (T of layout "A") was never needed.
-    assert len([s for s in sw._solve_one.signatures if s[1].layout == "C"]) <= 1
-    assert solver._one_direct is None
-    assert len(sw._solve_serial.signatures) == 1  # batches of 3: the serial kernel
-    assert len(sw._solve_many.signatures) <= 1
+    seed_read = {}
+    for name in GEOMETRIES:
+        robot = make_arm(name)
+        solver = solver_of(robot)
+        address = _base.core_kernel("spherical_wrist")
+        assert solver._core_address == address and solver._one_address == address
+        joints = np.array([[0.3, -0.4, 0.5, 1.1, 0.0, -0.2], [0.1, 0.2, -0.3, 0.4, 0.5, 0.6]])
+        batch = np.ascontiguousarray(robot.fk(np.vstack([joints, joints[:1]])))
+        seeds = np.array([[0.9, 0.8, 0.7, 0.7, 0.0, 0.0]] * 3)
+        reference = solver.solve(batch, seeds)
+        T, seed = batch[0], seeds[0]
+        read_only = T.copy()
+        read_only.setflags(write=False)
+        for pose in (T, read_only, np.asfortranarray(T)):
+            for s in (seed, np.repeat(seed, 2)[::2]):
+                one = solver.solve(pose, s)
+                np.testing.assert_array_equal(one.q, reference.q[0])
+                np.testing.assert_array_equal(one._flags, reference._flags[:, 0])
+        strided_seeds = np.repeat(seeds, 2, axis=1)[:, ::2]
+        for poses in (batch, np.asfortranarray(batch)):
+            for s in (seeds, strided_seeds, seed):
+                got = solver.solve(poses, s)
+                np.testing.assert_array_equal(got.q, reference.q)
+                np.testing.assert_array_equal(got._flags, reference._flags)
+        seed_read[name] = not np.array_equal(solver.solve(T).q, reference.q[0], equal_nan=True)
+    # A random wrist's axes 4 and 6 do not align at θ5 = 0: there the pose has no free angle.
+    assert all(read for name, read in seed_read.items() if GEOMETRIES[name][1] != "random"), (
+        seed_read
+    )
 
 
 def test_catalog_arms_of_the_family() -> None:

@@ -2,6 +2,9 @@
  * line here makes it reachable from Python (screwik._onepose.kernels). */
 #include "kernels.h"
 
+double sk_spherical_wrist(const double *P, intptr_t n, const double *T, double *q, bool *flags);
+
 const kernel_entry SCREWIK_KERNELS[] = {
+    {"spherical_wrist", sk_spherical_wrist, 8},
     {NULL, NULL, 0},
 };
