@@ -88,12 +88,17 @@ setup(
             include_dirs=[numpy.get_include(), str(CORE.relative_to(HERE))],
             depends=sorted(str(p.relative_to(HERE)) for p in CORE.glob("*.h")),
             # -ffp-contract=off: no fused multiply-adds, so results do not depend on the CPU the
-            # wheel runs on; -fno-math-errno: sqrt inlined (no kernel reads errno).
+            # wheel runs on; -fno-math-errno: sqrt inlined (no kernel reads errno);
+            # -fno-trapping-math: no kernel reads the floating-point exception flags, so the
+            # compiler may evaluate both sides of a select (the same numbers): without it the
+            # octant selects of fast_atan2 (vec3.h) compile to branches, mispredicted on poses of
+            # random branches, which doubled the time of a batch.
             extra_compile_args=[
                 "-std=c11",
                 "-O3",
                 "-ffp-contract=off",
                 "-fno-math-errno",
+                "-fno-trapping-math",
                 "-pthread",
             ],
             extra_link_args=["-pthread"],
