@@ -9,7 +9,9 @@ just-in-time compilation at run time. A machine without a C compiler installs fr
 tolerances live, so that the C kernels and Python read the same numbers. Likewise
 ``_core/layout.h`` holds the layouts of the packed parameter vectors that Python writes and C
 reads (``_chain.py``'s chain, the ``_FIELDS`` of the solvers), read from their modules' source,
-and ``_core/elimination_tables.h`` the interpolation tables of ``solvers/_elimination.py``.
+``_core/elimination_tables.h`` the interpolation tables of ``solvers/_elimination.py``, and
+``_core/<family>_fields.h`` a family's ``_FIELDS`` (the layout of the packed parameter vector its
+Python module writes), so that its C kernel reads the fields where Python put them.
 """
 
 import ast
@@ -46,6 +48,40 @@ def write_tolerances_header() -> None:
 def _write_if_changed(header: Path, text: str) -> None:
     if not header.exists() or header.read_text() != text:
         header.write_text(text)
+
+
+#: The families whose C kernel reads a packed parameter vector laid out by the literal tuple
+#: ``_FIELDS`` of ``(name, size)`` in ``screwik/solvers/<family>.py``.
+FIELD_FAMILIES = ("spherical_wrist",)
+
+
+def write_fields_header(family: str) -> None:
+    """``_core/<family>_fields.h``: the offset of each field of ``_FIELDS`` in the packed vector,
+    named as the Python module names it (the field's name in capitals), and the total size."""
+    tree = ast.parse((HERE / "src" / "screwik" / "solvers" / f"{family}.py").read_text())
+    fields = None
+    for node in tree.body:
+        if isinstance(node, ast.Assign) and [getattr(t, "id", None) for t in node.targets] == [
+            "_FIELDS"
+        ]:
+            fields = ast.literal_eval(node.value)
+    if fields is None:
+        raise RuntimeError(f"screwik/solvers/{family}.py has no literal _FIELDS")
+    guard = f"SCREWIK_{family.upper()}_FIELDS_H"
+    lines = [
+        f"/* Written by setup.py from _FIELDS of screwik/solvers/{family}.py: where each field of",
+        " * the packed parameter vector starts. */",
+        f"#ifndef {guard}",
+        f"#define {guard}",
+        "enum {",
+    ]
+    offset = 0
+    for name, size in fields:
+        lines.append(f"    {name.upper()} = {offset}, /* {name}: {size} */")
+        offset += size
+    lines += [f"    {family.upper()}_N_PARAMS = {offset}", "};", "#endif"]
+    text = "\n".join(lines) + "\n"
+    _write_if_changed(CORE / f"{family}_fields.h", text)
 
 
 def _integer_constants(source: Path, env: dict[str, object]) -> dict[str, object]:
@@ -138,6 +174,8 @@ def write_elimination_tables() -> None:
 write_tolerances_header()
 write_layout_header()
 write_elimination_tables()
+for family in FIELD_FAMILIES:
+    write_fields_header(family)
 
 setup(
     ext_modules=[
@@ -147,12 +185,17 @@ setup(
             include_dirs=[numpy.get_include(), str(CORE.relative_to(HERE))],
             depends=sorted(str(p.relative_to(HERE)) for p in CORE.glob("*.h")),
             # -ffp-contract=off: no fused multiply-adds, so results do not depend on the CPU the
-            # wheel runs on; -fno-math-errno: sqrt inlined (no kernel reads errno).
+            # wheel runs on; -fno-math-errno: sqrt inlined (no kernel reads errno);
+            # -fno-trapping-math: no kernel reads the floating-point exception flags, so the
+            # compiler may evaluate both sides of a select (the same numbers): without it the
+            # octant selects of fast_atan2 (vec3.h) compile to branches, mispredicted on poses of
+            # random branches, which doubled the time of a batch.
             extra_compile_args=[
                 "-std=c11",
                 "-O3",
                 "-ffp-contract=off",
                 "-fno-math-errno",
+                "-fno-trapping-math",
                 "-pthread",
             ],
             extra_link_args=["-pthread"],

@@ -14,6 +14,7 @@ def solve_many(
     n_threads: int,
     /,
 ) -> None: ...
+def real_roots(coefficients: Any, touch: float, roots: Any, count: Any, path: int, /) -> None: ...
 
 kernels: dict[str, tuple[int, int]]
 
