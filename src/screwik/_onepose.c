@@ -418,7 +418,7 @@ real_roots(PyObject *self, PyObject *const *args, Py_ssize_t nargs)
         return NULL;
     }
     npy_intp any5[2] = {-1, 5};
-    if (check_array(args[0], "coefficients", NPY_DOUBLE, 2, any5, 0) < 0) {
+    if (sk_check_array(args[0], "coefficients", NPY_DOUBLE, 2, any5, 0) < 0) {
         return NULL;
     }
     npy_intp n = PyArray_DIM((PyArrayObject *)args[0], 0);
@@ -431,8 +431,8 @@ real_roots(PyObject *self, PyObject *const *args, Py_ssize_t nargs)
         return NULL;
     }
     npy_intp roots_shape[2] = {n, 4}, count_shape[1] = {n};
-    if (check_array(args[2], "roots", NPY_DOUBLE, 2, roots_shape, 1) < 0
-        || check_array(args[3], "count", NPY_INTP, 1, count_shape, 1) < 0) {
+    if (sk_check_array(args[2], "roots", NPY_DOUBLE, 2, roots_shape, 1) < 0
+        || sk_check_array(args[3], "count", NPY_INTP, 1, count_shape, 1) < 0) {
         return NULL;
     }
     long path = PyLong_AsLong(args[4]);
