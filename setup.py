@@ -120,6 +120,7 @@ LAYOUTS = (
       "CHAIN_SIZE": "SIZE"}, None),
     ("solvers/general.py", "GENERAL",
      {"N_SOLUTIONS": "N_SOLUTIONS", "MAX_ARRANGEMENTS": "MAX_ARRANGEMENTS"}, "_FIELDS"),
+    ("solvers/three_parallel.py", "THREE_PARALLEL", {"N_SOLUTIONS": "N_SOLUTIONS"}, "_FIELDS"),
 )  # fmt: skip
 
 

@@ -5,10 +5,12 @@
 double sk_general(const double *, intptr_t, const double *, double *, bool *);
 double sk_general_doubtful(const double *, intptr_t, const double *, double *, bool *);
 double sk_spherical_wrist(const double *P, intptr_t n, const double *T, double *q, bool *flags);
+double sk_three_parallel(const double *P, intptr_t n, const double *T, double *q, bool *flags);
 
 const kernel_entry SCREWIK_KERNELS[] = {
     {"general", sk_general, 16},
     {"general_doubtful", sk_general_doubtful, 16},
     {"spherical_wrist", sk_spherical_wrist, 8},
+    {"three_parallel", sk_three_parallel, 8},
     {NULL, NULL, 0},
 };
