@@ -285,17 +285,66 @@ def test_refusals() -> None:
         ThreeParallelSolver(catalog.load("gsk-rb20"))
 
 
-def test_kernels_compile_once() -> None:
-    from screwik.solvers import three_parallel as tp
+def test_every_input_layout_is_solved_by_the_one_c_kernel() -> None:
+    """Poses and seeds of any layout, one pose or a batch, reach the one compiled kernel
+    "three_parallel" (no per-layout compilation), each bit for bit the answer of C-contiguous
+    input, one pose equal to its row of the batch (on every thread: 600 poses). The aligned6
+    arm at θ5 = 0 (axis 6 along k: θ6 free) and at an sp6 double root's neighbourhood
+    (θ5 = 1e-9, the pair refined and the slot polished on the chain), out of reach and rounded
+    poses, so that the seed, the polish and the least-squares paths are all taken."""
+    from screwik.solvers import _base
 
-    robot = make_arm("general")
+    robot = make_arm("aligned6")
     solver = ThreeParallelSolver(robot)
-    T = robot.fk(np.zeros((3, 6)))
-    for poses in (T[0], np.asfortranarray(T[0]), T, np.asfortranarray(T)):
-        solver.solve(poses, np.zeros(6))
-    # The one-pose kernel: compiled once for its C face (T C-contiguous), or loaded with it from
-    # the cache (0); the Python face's entry (T of layout "A") was never needed.
-    assert len([s for s in tp._solve_one.signatures if s[1].layout == "C"]) <= 1
-    assert solver._one_direct is None
-    assert len(tp._solve_serial.signatures) == 1  # batches of 3: the serial kernel
-    assert len(tp._solve_many.signatures) <= 1
+    address = _base.core_kernel("three_parallel")
+    assert solver._core_address == address and solver._one_address == address
+    rng = np.random.default_rng(28)
+    joints = uniform_joints(rng, 600)
+    joints[:200:2, 4] = 0.0
+    joints[1:200:2, 4] = 1e-9
+    batch = robot.fk(joints)
+    batch[200:260, :3, 3] *= 3.0  # out of reach
+    batch[260:320] = np.round(batch[260:320], 6)  # rounded: the rotation made exact
+    seeds = uniform_joints(rng, 600)
+    reference = solver.solve(batch, seeds)
+    assert reference.singular.any() and reference.least_squares.any()
+    assert (reference.input_rotation_error > 0.0).any()
+    for i in range(0, 600, 7):
+        T, seed = batch[i], seeds[i]
+        read_only = T.copy()
+        read_only.setflags(write=False)
+        for pose in (T, read_only, np.asfortranarray(T)):
+            for s in (seed, np.repeat(seed, 2)[::2]):
+                one = solver.solve(pose, s)
+                np.testing.assert_array_equal(one.q, reference.q[i])
+                np.testing.assert_array_equal(one._flags, reference._flags[:, i])
+                assert one.input_rotation_error == reference.input_rotation_error[i]
+    strided_seeds = np.repeat(seeds, 2, axis=1)[:, ::2]
+    for poses in (np.asfortranarray(batch), np.repeat(batch, 2, axis=0)[::2]):
+        for s in (seeds, strided_seeds):
+            got = solver.solve(poses, s)
+            np.testing.assert_array_equal(got.q, reference.q)
+            np.testing.assert_array_equal(got._flags, reference._flags)
+    # θ6 free at θ5 = 0: the seed is read.
+    assert not np.array_equal(solver.solve(batch[0]).q, reference.q[0], equal_nan=True)
+
+
+def test_layout_header_matches_the_packed_fields() -> None:
+    """The offsets the C kernel reads (THREE_PARALLEL_* of _core/layout.h, written by setup.py
+    when the core is built) are those pack() writes: a _FIELDS edited without rebuilding fails
+    here rather than solving garbage."""
+    import re
+    from pathlib import Path
+
+    from screwik.solvers import three_parallel as tp
+    from screwik.solvers._slots import field_offsets
+
+    header = Path(tp.__file__).parents[1] / "_core" / "layout.h"
+    if not header.exists():
+        pytest.skip("an installed screwik: no C sources beside it")
+    macros = dict(re.findall(r"#define (\w+) (\d+)", header.read_text()))
+    offsets, total = field_offsets(tp._FIELDS)
+    want = {f"THREE_PARALLEL_{name.upper()}": offset for name, offset in offsets.items()}
+    want |= {"THREE_PARALLEL_N_PARAMS": total, "THREE_PARALLEL_N_SOLUTIONS": tp.N_SOLUTIONS}
+    assert {name: int(macros[name]) for name in want} == want
+    assert len(ThreeParallelSolver(make_arm("general"))._params) == total
