@@ -33,6 +33,7 @@
 
 #include "kernels.h"
 #include "poly.h"
+#include "sp56.h"
 
 enum { N_FLAGS_MAX = 8 };
 
@@ -462,6 +463,169 @@ real_roots(PyObject *self, PyObject *const *args, Py_ssize_t nargs)
     Py_RETURN_NONE;
 }
 
+/* The outputs of a batched sp5 or sp6 (theta (n, 4, m), count (n,) intp, least_squares and
+ * infinite (n,) bool), checked; returns their data or NULL with an error set. */
+typedef struct {
+    double *theta;
+    npy_intp *count;
+    npy_bool *least_squares, *infinite;
+} counted_outputs;
+
+static int
+check_counted(PyObject *const *args, npy_intp n, npy_intp m, counted_outputs *out)
+{
+    npy_intp theta_shape[3] = {n, 4, m}, vec_shape[1] = {n};
+    if (check_array(args[0], "theta", NPY_DOUBLE, 3, theta_shape, 1) < 0
+        || check_array(args[1], "count", NPY_INTP, 1, vec_shape, 1) < 0
+        || check_array(args[2], "least_squares", NPY_BOOL, 1, vec_shape, 1) < 0
+        || check_array(args[3], "infinite", NPY_BOOL, 1, vec_shape, 1) < 0) {
+        return -1;
+    }
+    out->theta = (double *)PyArray_DATA((PyArrayObject *)args[0]);
+    out->count = (npy_intp *)PyArray_DATA((PyArrayObject *)args[1]);
+    out->least_squares = (npy_bool *)PyArray_DATA((PyArrayObject *)args[2]);
+    out->infinite = (npy_bool *)PyArray_DATA((PyArrayObject *)args[3]);
+    return 0;
+}
+
+static int
+read_rtol(PyObject *obj, double *rtol)
+{
+    *rtol = PyFloat_AsDouble(obj);
+    if (*rtol == -1.0 && PyErr_Occurred()) {
+        return -1;
+    }
+    if (!(*rtol >= 0.0)) {
+        PyErr_SetString(PyExc_ValueError, "rtol must be a number >= 0");
+        return -1;
+    }
+    return 0;
+}
+
+/* sp5(p0, p1, p2, p3, k1, k2, k3, rtol, theta, count, least_squares, infinite): the batched
+ * subproblem 5 behind screwik.subproblems.sp5 (which checks and broadcasts the input): vectors
+ * (n, 3), k unit; the tolerance rtol × the largest |p_i| of each problem; theta (n, 4, 3) the
+ * angles of each solution, NaN beyond count; free angles 0. The GIL is released. */
+static PyObject *
+sp5(PyObject *self, PyObject *const *args, Py_ssize_t nargs)
+{
+    (void)self;
+    if (nargs != 12) {
+        PyErr_SetString(PyExc_TypeError, "sp5(p0, p1, p2, p3, k1, k2, k3, rtol, theta, count, "
+                                         "least_squares, infinite) takes 12 arguments");
+        return NULL;
+    }
+    static const char *names[7] = {"p0", "p1", "p2", "p3", "k1", "k2", "k3"};
+    npy_intp vec_shape[2] = {-1, 3};
+    if (check_array(args[0], names[0], NPY_DOUBLE, 2, vec_shape, 0) < 0) {
+        return NULL;
+    }
+    npy_intp n = PyArray_DIM((PyArrayObject *)args[0], 0);
+    vec_shape[0] = n;
+    const double *v[7];
+    for (int i = 0; i < 7; i++) {
+        if (check_array(args[i], names[i], NPY_DOUBLE, 2, vec_shape, 0) < 0) {
+            return NULL;
+        }
+        v[i] = (const double *)PyArray_DATA((PyArrayObject *)args[i]);
+    }
+    double rtol;
+    counted_outputs out;
+    if (read_rtol(args[7], &rtol) < 0 || check_counted(args + 8, n, 3, &out) < 0) {
+        return NULL;
+    }
+    Py_BEGIN_ALLOW_THREADS
+    for (npy_intp i = 0; i < n; i++) {
+        vec3 a = v3_at(v[0], 3 * i), b = v3_at(v[1], 3 * i), c = v3_at(v[2], 3 * i);
+        vec3 q = v3_at(v[3], 3 * i);
+        double size = max_py(max_py(max_py(v3_norm(a), v3_norm(b)), v3_norm(c)), v3_norm(q));
+        root2 zero = {1.0, 0.0};
+        sp5_result r = sp5_kernel(a, b, c, q, v3_at(v[4], 3 * i), v3_at(v[5], 3 * i),
+                                  v3_at(v[6], 3 * i), rtol * size, zero, zero, zero);
+        out.count[i] = r.count;
+        out.least_squares[i] = r.least_squares;
+        out.infinite[i] = r.infinite;
+        double *theta = out.theta + 12 * i, sines[12];
+        for (int j = 0; j < 4; j++) {
+            for (int m = 0; m < 3; m++) {
+                theta[3 * j + m] = r.triples[j][m].c;
+                sines[3 * j + m] = r.triples[j][m].s;
+            }
+        }
+        angles_from_cos_sin(theta, sines, 12);
+        for (int j = r.count; j < 4; j++) {
+            theta[3 * j] = theta[3 * j + 1] = theta[3 * j + 2] = NAN;
+        }
+    }
+    Py_END_ALLOW_THREADS
+    Py_RETURN_NONE;
+}
+
+/* sp6(h, k, p, d, rtol, theta, count, least_squares, infinite): the batched subproblem 6 behind
+ * screwik.subproblems.sp6: h, k, p (n, 4, 3) the rows of the two equations, d (n, 2); the
+ * tolerance rtol × the largest |d_i| and |h_i||p_i| of each problem; theta (n, 4, 2), NaN beyond
+ * count; free angles 0. The GIL is released. */
+static PyObject *
+sp6(PyObject *self, PyObject *const *args, Py_ssize_t nargs)
+{
+    (void)self;
+    if (nargs != 9) {
+        PyErr_SetString(PyExc_TypeError, "sp6(h, k, p, d, rtol, theta, count, least_squares, "
+                                         "infinite) takes 9 arguments");
+        return NULL;
+    }
+    npy_intp rows_shape[3] = {-1, 4, 3};
+    if (check_array(args[0], "h", NPY_DOUBLE, 3, rows_shape, 0) < 0) {
+        return NULL;
+    }
+    npy_intp n = PyArray_DIM((PyArrayObject *)args[0], 0);
+    rows_shape[0] = n;
+    npy_intp d_shape[2] = {n, 2};
+    if (check_array(args[1], "k", NPY_DOUBLE, 3, rows_shape, 0) < 0
+        || check_array(args[2], "p", NPY_DOUBLE, 3, rows_shape, 0) < 0
+        || check_array(args[3], "d", NPY_DOUBLE, 2, d_shape, 0) < 0) {
+        return NULL;
+    }
+    const double *h = (const double *)PyArray_DATA((PyArrayObject *)args[0]);
+    const double *k = (const double *)PyArray_DATA((PyArrayObject *)args[1]);
+    const double *p = (const double *)PyArray_DATA((PyArrayObject *)args[2]);
+    const double *d = (const double *)PyArray_DATA((PyArrayObject *)args[3]);
+    double rtol;
+    counted_outputs out;
+    if (read_rtol(args[4], &rtol) < 0 || check_counted(args + 5, n, 2, &out) < 0) {
+        return NULL;
+    }
+    Py_BEGIN_ALLOW_THREADS
+    for (npy_intp i = 0; i < n; i++) {
+        vec3 hi[4], ki[4], pi[4];
+        double size = max_py(fabs(d[2 * i]), fabs(d[2 * i + 1]));
+        for (int j = 0; j < 4; j++) {
+            hi[j] = v3_at(h, 12 * i + 3 * j);
+            ki[j] = v3_at(k, 12 * i + 3 * j);
+            pi[j] = v3_at(p, 12 * i + 3 * j);
+            size = max_py(size, v3_norm(hi[j]) * v3_norm(pi[j]));
+        }
+        root2 zero = {1.0, 0.0};
+        circles_result r = sp6_kernel(hi, ki, pi, d[2 * i], d[2 * i + 1], rtol * size, zero, zero);
+        out.count[i] = r.count;
+        out.least_squares[i] = r.least_squares;
+        out.infinite[i] = r.infinite;
+        double *theta = out.theta + 8 * i, sines[8];
+        for (int j = 0; j < 4; j++) {
+            theta[2 * j] = r.pairs[j].u.c;
+            sines[2 * j] = r.pairs[j].u.s;
+            theta[2 * j + 1] = r.pairs[j].w.c;
+            sines[2 * j + 1] = r.pairs[j].w.s;
+        }
+        angles_from_cos_sin(theta, sines, 8);
+        for (int j = r.count; j < 4; j++) {
+            theta[2 * j] = theta[2 * j + 1] = NAN;
+        }
+    }
+    Py_END_ALLOW_THREADS
+    Py_RETURN_NONE;
+}
+
 /* kernels: {name: (address, K)} of every compiled family kernel (kernels.c). */
 static PyObject *
 kernel_table(void)
@@ -491,6 +655,10 @@ static PyMethodDef methods[] = {
      "solve_many(address, params, T, seed, q, flags, deviation, status, n_threads): a batch."},
     {"real_roots", (PyCFunction)(void (*)(void))real_roots, METH_FASTCALL,
      "real_roots(coefficients, touch, roots, count, path): the real roots of polynomials."},
+    {"sp5", (PyCFunction)(void (*)(void))sp5, METH_FASTCALL,
+     "sp5(p0, p1, p2, p3, k1, k2, k3, rtol, theta, count, least_squares, infinite): subproblem 5."},
+    {"sp6", (PyCFunction)(void (*)(void))sp6, METH_FASTCALL,
+     "sp6(h, k, p, d, rtol, theta, count, least_squares, infinite): subproblem 6."},
     {NULL, NULL, 0, NULL},
 };
 

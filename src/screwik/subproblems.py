@@ -52,6 +52,7 @@ import numpy as np
 from numba import njit
 from numpy.typing import ArrayLike, NDArray
 
+from . import _onepose
 from . import _vec3 as v3
 from ._poly import real_roots_kernel
 from ._validation import as_float_array, as_unit_vectors, broadcast_batch
@@ -464,6 +465,10 @@ def sp4(h: ArrayLike, p: ArrayLike, k: ArrayLike, d: ArrayLike) -> SubproblemSol
 # sp5 and sp6: two angles from two equations linear in their cosines and sines (a quartic)
 # ============================================================================================
 #
+# The kernels are C (``src/screwik/_core/sp56.h``, with the quartic's roots of ``_core/poly.h``):
+# the batched sp5 and sp6 below call them. The numba copy of sp6's core that follows serves the
+# three-parallel family's numba kernel only, and goes with that kernel's port to C.
+#
 # Both reduce to one core (:func:`_circles_kernel`): find unit u = (cos θ1, sin θ1) and
 # w = (cos θ2, sin θ2) with U u + W w = e, U and W 2×2 (row-major 4-tuples), e a 2-vector. The
 # four numbers (u, w) lie on a 2-plane's worth of solutions of two linear equations, cut by two
@@ -776,31 +781,14 @@ def _sort_pairs(pairs, margins, count):
 def _ls_residual(kind, P, u, w):
     """The residual minimised in least squares, and its Jacobian in (θ1, θ2).
 
-    kind 0 (sp6): F = U u + W w − e, P = (U, W, e, ...).
-    kind 1 (sp5): F = (k2ᵀ(v1 − v3), ρ1 − ρ3) with v1 = o1 + x1 cos θ1 + y1 sin θ1, v3 likewise
-    in θ2 (sp5's θ3), ρ the distance from the axis k2; P = (o1, x1, y1, o3, x3, y3, k2) flat.
+    kind 0 (sp6): F = U u + W w − e, P = (U, W, e, ...). (kind 1, sp5's residual, is C's only:
+    ``ls_residual`` of ``_core/sp56.h``.)
     """
-    if kind == 0:
-        U = (P[0], P[1], P[2], P[3])
-        W = (P[4], P[5], P[6], P[7])
-        F = _circles_residual(U, W, (P[8], P[9]), u, w)
-        ju = _mat_root(U, (-u[1], u[0]))
-        jw = _mat_root(W, (-w[1], w[0]))
-        return F, ju, jw
-    o1, x1, y1 = (P[0], P[1], P[2]), (P[3], P[4], P[5]), (P[6], P[7], P[8])
-    o3, x3, y3 = (P[9], P[10], P[11]), (P[12], P[13], P[14]), (P[15], P[16], P[17])
-    k2 = (P[18], P[19], P[20])
-    v1 = v3.add(o1, v3.add(v3.scale(u[0], x1), v3.scale(u[1], y1)))
-    d1 = v3.sub(v3.scale(u[0], y1), v3.scale(u[1], x1))
-    vv3 = v3.add(o3, v3.add(v3.scale(w[0], x3), v3.scale(w[1], y3)))
-    d3 = v3.sub(v3.scale(w[0], y3), v3.scale(w[1], x3))
-    r1 = v3.reject(v1, k2)
-    r3 = v3.reject(vv3, k2)
-    rho1 = v3.norm(r1)
-    rho3 = v3.norm(r3)
-    F = (v3.dot(k2, v1) - v3.dot(k2, vv3), rho1 - rho3)
-    ju = (v3.dot(k2, d1), v3.dot(r1, d1) / rho1 if rho1 > 0.0 else 0.0)
-    jw = (-v3.dot(k2, d3), -v3.dot(r3, d3) / rho3 if rho3 > 0.0 else 0.0)
+    U = (P[0], P[1], P[2], P[3])
+    W = (P[4], P[5], P[6], P[7])
+    F = _circles_residual(U, W, (P[8], P[9]), u, w)
+    ju = _mat_root(U, (-u[1], u[0]))
+    jw = _mat_root(W, (-w[1], w[0]))
     return F, ju, jw
 
 
@@ -992,113 +980,6 @@ def sp6_kernel(h, k, p, d1, d2, tol, free1, free2):
     return _circles_kernel(U, W, e, tol, free1, free2, True)
 
 
-@_jit
-def sp5_kernel(p0, p1, p2, p3, k1, k2, k3, tol, free1, free2, free3):
-    """p0 + rot(k1, θ1) p1 = rot(k2, θ2)(p2 + rot(k3, θ3) p3).
-
-    Returns (count, triples, margins, least_squares, infinite): up to four triples of roots
-    (root1, root2, root3), sorted by θ1 then θ3.
-
-    rot(k2, ·) keeps the k2-component and the length of v3 = p2 + rot(k3, θ3) p3, so an exact
-    solution has k2ᵀv1 = k2ᵀv3 and ‖v1‖² = ‖v3‖² for v1 = p0 + rot(k1, θ1) p1: two equations
-    linear in the cosines and sines of θ1 and θ3 (:func:`_circles_kernel`, the second divided by
-    2L, L the larger of ‖p0‖ + ‖p1‖ and ‖p2‖ + ‖p3‖, to keep both in units of length); then θ2
-    by sp1 (v3 -> v1 about k2). Least squares: the minimiser of ‖v1 − rot(k2, θ2) v3‖, i.e.
-    of (k2ᵀ(v1 − v3))² + (ρ1 − ρ3)² over (θ1, θ3) with ρ the distance from the axis k2.
-    """
-    L = max(v3.norm(p0) + v3.norm(p1), v3.norm(p2) + v3.norm(p3))
-    if L == 0.0:
-        L = 1.0
-    a11, b11, c11 = _trig_coefficients(k2, k1, p1)
-    a13, b13, c13 = _trig_coefficients(k2, k3, p3)
-    a21, b21, c21 = _trig_coefficients(p0, k1, p1)
-    a23, b23, c23 = _trig_coefficients(p2, k3, p3)
-    U = (a11, b11, a21 / L, b21 / L)
-    W = (-a13, -b13, -a23 / L, -b23 / L)
-    lengths = v3.dot(p2, p2) + v3.dot(p3, p3) - v3.dot(p0, p0) - v3.dot(p1, p1)
-    e = (v3.dot(k2, v3.sub(p2, p0)) - c11 + c13, (0.5 * lengths - c21 + c23) / L)
-    count, pairs, margins, least_squares, infinite = _circles_kernel(
-        U, W, e, tol, free1, free3, False
-    )
-    if count == 0:
-        o1 = v3.add(p0, v3.scale(v3.dot(k1, p1), k1))
-        x1, y1 = v3.reject(p1, k1), v3.cross(k1, p1)
-        o3 = v3.add(p2, v3.scale(v3.dot(k3, p3), k3))
-        x3, y3 = v3.reject(p3, k3), v3.cross(k3, p3)
-        P = (
-            o1[0], o1[1], o1[2], x1[0], x1[1], x1[2], y1[0], y1[1], y1[2],
-            o3[0], o3[1], o3[2], x3[0], x3[1], x3[2], y3[0], y3[1], y3[2],
-            k2[0], k2[1], k2[2],
-        )  # fmt: skip
-        u, w, _ = _least_squares_search(1, P)
-        if v3.norm(x1) <= tol:  # θ1 moves nothing
-            u = free1
-        if v3.norm(x3) <= tol:
-            w = free3
-        pairs = v3.put4(pairs, 0, (u, w))
-        margins = (0.0, 0.0, 0.0, 0.0)
-        count = 1
-        least_squares = True
-    nan3 = (_NAN2, _NAN2, _NAN2)
-    triples = (nan3, nan3, nan3, nan3)
-    kept_margins = (0.0, 0.0, 0.0, 0.0)
-    n = 0
-    for i in range(count):
-        u, w = pairs[i]
-        v_1 = v3.add(p0, v3.rotate(k1, u[0], u[1], p1))
-        v_3 = v3.add(p2, v3.rotate(k3, w[0], w[1], p3))
-        root2, _, free = sp1_kernel(v_3, v_1, k2, tol)
-        if free:
-            root2 = free2
-            infinite = True
-        miss = v3.norm(v3.sub(v_1, v3.rotate(k2, root2[0], root2[1], v_3)))
-        if least_squares or miss <= tol:
-            triples = v3.put4(triples, n, (u, root2, w))
-            kept_margins = v3.put4(kept_margins, n, margins[i])
-            n += 1
-    if n == 0:  # the reduced equations held but not the vector one: cannot happen beyond tol
-        return 0, triples, kept_margins, True, infinite
-    return n, triples, kept_margins, least_squares, infinite
-
-
-@_jit
-def _rows(a, i):
-    return (
-        (a[i, 0, 0], a[i, 0, 1], a[i, 0, 2]),
-        (a[i, 1, 0], a[i, 1, 1], a[i, 1, 2]),
-        (a[i, 2, 0], a[i, 2, 1], a[i, 2, 2]),
-        (a[i, 3, 0], a[i, 3, 1], a[i, 3, 2]),
-    )
-
-
-@_jit
-def _sp6_loop(h, k, p, d, rtol, theta, count, ls, inf):
-    for i in range(h.shape[0]):
-        hi, ki, pi = _rows(h, i), _rows(k, i), _rows(p, i)
-        size = max(abs(d[i, 0]), abs(d[i, 1]))
-        for j in range(4):
-            size = max(size, v3.norm(hi[j]) * v3.norm(pi[j]))
-        r = sp6_kernel(hi, ki, pi, d[i, 0], d[i, 1], rtol * size, _ZERO, _ZERO)
-        count[i], ls[i], inf[i] = r[0], r[3], r[4]
-        for j in range(4):
-            for m in range(2):
-                theta[i, j, m] = _angle(r[1][j][m]) if j < r[0] else math.nan
-
-
-@_jit
-def _sp5_loop(p0, p1, p2, p3, k1, k2, k3, rtol, theta, count, ls, inf):
-    for i in range(p0.shape[0]):
-        a, b, c, q = _vec(p0, i), _vec(p1, i), _vec(p2, i), _vec(p3, i)
-        size = max(v3.norm(a), v3.norm(b), v3.norm(c), v3.norm(q))
-        r = sp5_kernel(
-            a, b, c, q, _vec(k1, i), _vec(k2, i), _vec(k3, i), rtol * size, _ZERO, _ZERO, _ZERO
-        )
-        count[i], ls[i], inf[i] = r[0], r[3], r[4]
-        for j in range(4):
-            for m in range(3):
-                theta[i, j, m] = _angle(r[1][j][m]) if j < r[0] else math.nan
-
-
 def _counted_result(
     shape: tuple[int, ...], theta: NDArray, count: NDArray, ls: NDArray, inf: NDArray
 ) -> SubproblemSolution:
@@ -1149,7 +1030,7 @@ def sp6(h: ArrayLike, k: ArrayLike, p: ArrayLike, d: ArrayLike) -> SubproblemSol
     theta = np.empty((n, 4, 2))
     count = np.empty(n, dtype=np.intp)
     ls, inf = np.empty(n, dtype=np.bool_), np.empty(n, dtype=np.bool_)
-    _sp6_loop(flat[0], flat[1], flat[2], d_flat, SOLVE_RTOL, theta, count, ls, inf)
+    _onepose.sp6(flat[0], flat[1], flat[2], d_flat, SOLVE_RTOL, theta, count, ls, inf)
     return _counted_result(shape, theta, count, ls, inf)
 
 
@@ -1196,5 +1077,5 @@ def sp5(
     theta = np.empty((n, 4, 3))
     count = np.empty(n, dtype=np.intp)
     ls, inf = np.empty(n, dtype=np.bool_), np.empty(n, dtype=np.bool_)
-    _sp5_loop(a, b, c, q, k1_, k2_, k3_, SOLVE_RTOL, theta, count, ls, inf)
+    _onepose.sp5(a, b, c, q, k1_, k2_, k3_, SOLVE_RTOL, theta, count, ls, inf)
     return _counted_result(shape, theta, count, ls, inf)
