@@ -473,10 +473,10 @@ static int
 check_counted(PyObject *const *args, npy_intp n, npy_intp m, counted_outputs *out)
 {
     npy_intp theta_shape[3] = {n, 4, m}, vec_shape[1] = {n};
-    if (check_array(args[0], "theta", NPY_DOUBLE, 3, theta_shape, 1) < 0
-        || check_array(args[1], "count", NPY_INTP, 1, vec_shape, 1) < 0
-        || check_array(args[2], "least_squares", NPY_BOOL, 1, vec_shape, 1) < 0
-        || check_array(args[3], "infinite", NPY_BOOL, 1, vec_shape, 1) < 0) {
+    if (sk_check_array(args[0], "theta", NPY_DOUBLE, 3, theta_shape, 1) < 0
+        || sk_check_array(args[1], "count", NPY_INTP, 1, vec_shape, 1) < 0
+        || sk_check_array(args[2], "least_squares", NPY_BOOL, 1, vec_shape, 1) < 0
+        || sk_check_array(args[3], "infinite", NPY_BOOL, 1, vec_shape, 1) < 0) {
         return -1;
     }
     out->theta = (double *)PyArray_DATA((PyArrayObject *)args[0]);
@@ -515,14 +515,14 @@ sp5(PyObject *self, PyObject *const *args, Py_ssize_t nargs)
     }
     static const char *names[7] = {"p0", "p1", "p2", "p3", "k1", "k2", "k3"};
     npy_intp vec_shape[2] = {-1, 3};
-    if (check_array(args[0], names[0], NPY_DOUBLE, 2, vec_shape, 0) < 0) {
+    if (sk_check_array(args[0], names[0], NPY_DOUBLE, 2, vec_shape, 0) < 0) {
         return NULL;
     }
     npy_intp n = PyArray_DIM((PyArrayObject *)args[0], 0);
     vec_shape[0] = n;
     const double *v[7];
     for (int i = 0; i < 7; i++) {
-        if (check_array(args[i], names[i], NPY_DOUBLE, 2, vec_shape, 0) < 0) {
+        if (sk_check_array(args[i], names[i], NPY_DOUBLE, 2, vec_shape, 0) < 0) {
             return NULL;
         }
         v[i] = (const double *)PyArray_DATA((PyArrayObject *)args[i]);
@@ -573,15 +573,15 @@ sp6(PyObject *self, PyObject *const *args, Py_ssize_t nargs)
         return NULL;
     }
     npy_intp rows_shape[3] = {-1, 4, 3};
-    if (check_array(args[0], "h", NPY_DOUBLE, 3, rows_shape, 0) < 0) {
+    if (sk_check_array(args[0], "h", NPY_DOUBLE, 3, rows_shape, 0) < 0) {
         return NULL;
     }
     npy_intp n = PyArray_DIM((PyArrayObject *)args[0], 0);
     rows_shape[0] = n;
     npy_intp d_shape[2] = {n, 2};
-    if (check_array(args[1], "k", NPY_DOUBLE, 3, rows_shape, 0) < 0
-        || check_array(args[2], "p", NPY_DOUBLE, 3, rows_shape, 0) < 0
-        || check_array(args[3], "d", NPY_DOUBLE, 2, d_shape, 0) < 0) {
+    if (sk_check_array(args[1], "k", NPY_DOUBLE, 3, rows_shape, 0) < 0
+        || sk_check_array(args[2], "p", NPY_DOUBLE, 3, rows_shape, 0) < 0
+        || sk_check_array(args[3], "d", NPY_DOUBLE, 2, d_shape, 0) < 0) {
         return NULL;
     }
     const double *h = (const double *)PyArray_DATA((PyArrayObject *)args[0]);
