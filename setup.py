@@ -42,7 +42,7 @@ def write_tolerances_header() -> None:
 
 #: The families whose C kernel reads a packed parameter vector laid out by the literal tuple
 #: ``_FIELDS`` of ``(name, size)`` in ``screwik/solvers/<family>.py``.
-FIELD_FAMILIES = ("spherical_wrist",)
+FIELD_FAMILIES = ("offset_wrist", "spherical_wrist", "ur_type")
 
 
 def write_fields_header(family: str) -> None:
@@ -89,10 +89,10 @@ setup(
             depends=sorted(str(p.relative_to(HERE)) for p in CORE.glob("*.h")),
             # -ffp-contract=off: no fused multiply-adds, so results do not depend on the CPU the
             # wheel runs on; -fno-math-errno: sqrt inlined (no kernel reads errno);
-            # -fno-trapping-math: no kernel reads the floating-point exception flags, so the
-            # compiler may evaluate both sides of a select (the same numbers): without it the
-            # octant selects of fast_atan2 (vec3.h) compile to branches, mispredicted on poses of
-            # random branches, which doubled the time of a batch.
+            # -fno-trapping-math: no kernel reads the floating-point exception flags, so selects
+            # between computed values stay selects (the branch-free loop of vec3.h's fast_atan2
+            # vectorises instead of mispredicting a branch per angle: half an offset-wrist pose's
+            # time); the values computed are the same.
             extra_compile_args=[
                 "-std=c11",
                 "-O3",

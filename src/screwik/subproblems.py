@@ -38,9 +38,11 @@ sp5 and sp6 return a NaN-padded (..., 4, ·) ``theta`` with a ``count``; their l
 returns the one minimiser (``count`` 1), found numerically (Levenberg–Marquardt from the best of
 a grid of starts), not in closed form.
 
-The batched functions broadcast over leading dimensions. The compiled scalar kernels
-(``sp1_kernel`` ...) are what the inverse-kinematics solvers call: the same code, one pose at a
-time.
+The batched functions broadcast over leading dimensions. They are solved by the C core's
+kernels (``src/screwik/_core/subproblems.h`` for sp1..sp4, ``sp56.h`` for sp5 and sp6, which the
+C solvers call one pose at a time); the numba scalar kernels below (``sp1_kernel`` ...,
+``sp6_kernel``) are the same mathematics for the solver still compiled by numba (the
+three-parallel family), to be deleted with their last caller.
 """
 
 from __future__ import annotations
@@ -52,8 +54,13 @@ import numpy as np
 from numba import njit
 from numpy.typing import ArrayLike, NDArray
 
-from . import _onepose
 from . import _vec3 as v3
+from ._onepose import sp1_many as _sp1_many
+from ._onepose import sp2_many as _sp2_many
+from ._onepose import sp3_many as _sp3_many
+from ._onepose import sp4_many as _sp4_many
+from ._onepose import sp5_many as _sp5_many
+from ._onepose import sp6_many as _sp6_many
 from ._poly import real_roots_kernel
 from ._validation import as_float_array, as_unit_vectors, broadcast_batch
 from .tolerances import ROOT_TOUCH_RTOL, SOLVE_RTOL
@@ -242,65 +249,6 @@ def sp2_kernel(p, q, k1, k2, tol):
 
 
 # --------------------------------------------------------------------------------------------
-# Batched loops over the kernels.
-# --------------------------------------------------------------------------------------------
-
-
-@_jit
-def _angle(root):
-    return v3.atan2(root[1], root[0])
-
-
-@_jit
-def _vec(a, i):
-    return (a[i, 0], a[i, 1], a[i, 2])
-
-
-@_jit
-def _tol(rtol, a, b):
-    return rtol * max(v3.norm(a), v3.norm(b))
-
-
-@_jit
-def _sp1_loop(p, q, k, rtol, theta, ls, inf):
-    for i in range(p.shape[0]):
-        pi, qi = _vec(p, i), _vec(q, i)
-        root, ls[i], inf[i] = sp1_kernel(pi, qi, _vec(k, i), _tol(rtol, pi, qi))
-        theta[i] = _angle(root)
-
-
-@_jit
-def _sp2_loop(p, q, k1, k2, rtol, theta, ls, inf):
-    for i in range(p.shape[0]):
-        pi, qi = _vec(p, i), _vec(q, i)
-        r = sp2_kernel(pi, qi, _vec(k1, i), _vec(k2, i), _tol(rtol, pi, qi))
-        first, second = r[0], r[1]
-        theta[i, 0, 0], theta[i, 0, 1] = _angle(first[0]), _angle(first[1])
-        theta[i, 1, 0], theta[i, 1, 1] = _angle(second[0]), _angle(second[1])
-        ls[i], inf[i] = r[2], r[3]
-
-
-@_jit
-def _sp3_loop(p, q, k, delta, rtol, theta, ls, inf):
-    for i in range(p.shape[0]):
-        pi, qi = _vec(p, i), _vec(q, i)
-        tol = rtol * max(v3.norm(pi), v3.norm(qi), abs(delta[i]))
-        r = sp3_kernel(pi, qi, _vec(k, i), delta[i], tol)
-        theta[i, 0], theta[i, 1] = _angle(r[0]), _angle(r[1])
-        ls[i], inf[i] = r[2], r[3]
-
-
-@_jit
-def _sp4_loop(h, p, k, d, rtol, theta, ls, inf):
-    for i in range(p.shape[0]):
-        hi, pi = _vec(h, i), _vec(p, i)
-        tol = rtol * max(v3.norm(hi) * v3.norm(pi), abs(d[i]))
-        r = sp4_kernel(hi, pi, _vec(k, i), d[i], tol)
-        theta[i, 0], theta[i, 1] = _angle(r[0]), _angle(r[1])
-        ls[i], inf[i] = r[2], r[3]
-
-
-# --------------------------------------------------------------------------------------------
 # Public API.
 # --------------------------------------------------------------------------------------------
 
@@ -383,7 +331,7 @@ def sp1(p: ArrayLike, q: ArrayLike, k: ArrayLike) -> SubproblemSolution:
     """
     shape, (p_, q_, k_) = _prepare({"p": p, "q": q, "k": k}, ("k",), {})
     theta, ls, inf = _outputs(p_.shape[0], ())
-    _sp1_loop(p_, q_, k_, SOLVE_RTOL, theta, ls, inf)
+    _sp1_many(p_, q_, k_, SOLVE_RTOL, theta, ls, inf)
     return _result(shape, theta, ls, inf)
 
 
@@ -407,7 +355,7 @@ def sp2(p: ArrayLike, q: ArrayLike, k1: ArrayLike, k2: ArrayLike) -> SubproblemS
     """
     shape, (p_, q_, k1_, k2_) = _prepare({"p": p, "q": q, "k1": k1, "k2": k2}, ("k1", "k2"), {})
     theta, ls, inf = _outputs(p_.shape[0], (2, 2))
-    _sp2_loop(p_, q_, k1_, k2_, SOLVE_RTOL, theta, ls, inf)
+    _sp2_many(p_, q_, k1_, k2_, SOLVE_RTOL, theta, ls, inf)
     return _result(shape, theta, ls, inf)
 
 
@@ -433,7 +381,7 @@ def sp3(p: ArrayLike, q: ArrayLike, k: ArrayLike, delta: ArrayLike) -> Subproble
     if np.any(d_ < 0.0):
         raise ValueError("delta must be >= 0 (it is a distance)")
     theta, ls, inf = _outputs(p_.shape[0], (2,))
-    _sp3_loop(p_, q_, k_, d_, SOLVE_RTOL, theta, ls, inf)
+    _sp3_many(p_, q_, k_, d_, SOLVE_RTOL, theta, ls, inf)
     return _result(shape, theta, ls, inf)
 
 
@@ -457,7 +405,7 @@ def sp4(h: ArrayLike, p: ArrayLike, k: ArrayLike, d: ArrayLike) -> SubproblemSol
     """
     shape, (h_, p_, k_, d_) = _prepare({"h": h, "p": p, "k": k}, ("k",), {"d": d})
     theta, ls, inf = _outputs(p_.shape[0], (2,))
-    _sp4_loop(h_, p_, k_, d_, SOLVE_RTOL, theta, ls, inf)
+    _sp4_many(h_, p_, k_, d_, SOLVE_RTOL, theta, ls, inf)
     return _result(shape, theta, ls, inf)
 
 
@@ -1030,7 +978,7 @@ def sp6(h: ArrayLike, k: ArrayLike, p: ArrayLike, d: ArrayLike) -> SubproblemSol
     theta = np.empty((n, 4, 2))
     count = np.empty(n, dtype=np.intp)
     ls, inf = np.empty(n, dtype=np.bool_), np.empty(n, dtype=np.bool_)
-    _onepose.sp6(flat[0], flat[1], flat[2], d_flat, SOLVE_RTOL, theta, count, ls, inf)
+    _sp6_many(flat[0], flat[1], flat[2], d_flat, SOLVE_RTOL, theta, count, ls, inf)
     return _counted_result(shape, theta, count, ls, inf)
 
 
@@ -1077,5 +1025,5 @@ def sp5(
     theta = np.empty((n, 4, 3))
     count = np.empty(n, dtype=np.intp)
     ls, inf = np.empty(n, dtype=np.bool_), np.empty(n, dtype=np.bool_)
-    _onepose.sp5(a, b, c, q, k1_, k2_, k3_, SOLVE_RTOL, theta, count, ls, inf)
+    _sp5_many(a, b, c, q, k1_, k2_, k3_, SOLVE_RTOL, theta, count, ls, inf)
     return _counted_result(shape, theta, count, ls, inf)
