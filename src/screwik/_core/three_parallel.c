@@ -22,6 +22,7 @@
 #include "chain.h"
 #include "kernels.h"
 #include "layout.h"
+#include "multiversion.h"
 #include "slots.h"
 #include "sp56.h"
 #include "subproblems.h"
@@ -358,8 +359,10 @@ static void solve_pose(const double *P, mat3 R_T, vec3 p_T, const double seed[6]
     close_slots(out);
 }
 
-/* One pose (the calling convention of kernels.h). */
-double sk_three_parallel(const double *P, intptr_t n, const double *T, double *q, bool *flags)
+/* One pose (the calling convention of kernels.h), compiled for several x86-64 levels
+ * (multiversion.h). */
+SK_MULTIVERSION double sk_three_parallel(const double *P, intptr_t n, const double *T, double *q,
+                                         bool *flags)
 {
     (void)n;
     double seed[6];
