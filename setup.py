@@ -99,6 +99,11 @@ setup(
                 "-ffp-contract=off",
                 "-fno-math-errno",
                 "-fno-trapping-math",
+                # no SLP vectorisation: GCC 12 fuses the complex-multiplication shape
+                # (a c − b d, b c + a d) into vfmaddsub in the FMA clones of multiversion.h,
+                # despite -ffp-contract=off, so the AVX2 and AVX-512 clones gave other numbers
+                # than the baseline (and than numba). Loops still vectorise (the angle loop).
+                "-fno-tree-slp-vectorize",
                 "-pthread",
             ],
             extra_link_args=["-pthread"],

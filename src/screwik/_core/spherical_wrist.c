@@ -9,6 +9,7 @@
  * Slot 2 a + k takes arm solution a and wrist solution k. Missing branches are NaN and invalid.
  */
 #include "kernels.h"
+#include "multiversion.h"
 #include "slots.h"
 #include "sp56.h"
 #include "subproblems.h"
@@ -229,8 +230,10 @@ static void solve_pose(const double *P, mat3 R_T, vec3 p_T, const double seed[6]
     close_slots(out);
 }
 
-/* One pose (the calling convention of kernels.h). */
-double sk_spherical_wrist(const double *P, intptr_t n, const double *T, double *q, bool *flags)
+/* One pose T (4, 4) in the calling convention of kernels.h: q (8, 6) holds the seed in its first
+ * row and receives the angles; returns the input rotation error, or −status. */
+SK_MULTIVERSION double sk_spherical_wrist(const double *P, intptr_t n, const double *T, double *q,
+                                          bool *flags)
 {
     (void)n;
     double seed[6];
