@@ -423,7 +423,8 @@ PyInit__onepose(void)
         || PyModule_AddFunctions(m, SK_PATH_METHODS) < 0
         || PyModule_AddFunctions(m, SK_SUBPROBLEM_METHODS) < 0
         || PyModule_AddFunctions(m, SK_CHAIN_METHODS) < 0
-        || PyModule_AddFunctions(m, SK_REFINED_METHODS) < 0) {
+        || PyModule_AddFunctions(m, SK_REFINED_METHODS) < 0
+        || PyModule_AddFunctions(m, SK_SP56_METHODS) < 0) {
         Py_DECREF(m);
         return NULL;
     }
