@@ -130,6 +130,7 @@ def polish(
     slots: NDArray[np.intp],
     candidates: NDArray[np.float64],
     /,
+) -> None: ...
 
 # bind_sp56.c: the batched real roots of screwik._poly, sp5 and sp6 of screwik.subproblems
 def real_roots(coefficients: Any, touch: float, roots: Any, count: Any, path: int, /) -> None: ...
