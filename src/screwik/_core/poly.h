@@ -32,7 +32,7 @@
  *
  * A polynomial is c[5], lowest degree first (c[i] multiplies x^i), with its degree n (c[n] != 0,
  * c[i] = 0 above n). real_roots_kernel is the entry the subproblems call; the batched Python face
- * is screwik._poly.real_roots (through _onepose.c: real_roots).
+ * is screwik._poly.real_roots (through bind_sp56.c: real_roots).
  */
 #ifndef SCREWIK_POLY_H
 #define SCREWIK_POLY_H
