@@ -1,18 +1,16 @@
-"""One-pose ``robot.ik(T)`` through the C call and through the Python face, beside EAIK's ``IK(T)``.
+"""One-pose ``robot.ik(T)`` through the C call, beside EAIK's ``IK(T)``.
 
 Usage::
 
     python benchmarks/onepose.py [--repeats N] [--output PATH]
 
 ``screwik._onepose`` (``src/screwik/_onepose.c``) takes a one-pose call from Python to the
-compiled kernel in one C call; without it (an install with no C compiler) the Python face calls
-numba's compiled entry. This script times both ways on the same solver (the Python face forced
-by ``solver._one_address = 0``, as an install without the extension has it) and EAIK, interleaved:
-in each repeat the three run over the same 200 poses, in an order that rotates between repeats,
-garbage collection off. One arm per family (the GSK-RB20, the UR5 and the arms of
-``benchmarks/families.py``). Reported: µs per pose, median (p10 to p90) over the repeats, and
-each screwik time as a fraction of EAIK's (≤ 0.5 is the project's target). Written to
-``benchmarks/onepose.md`` headed by the machine.
+family's C kernel in one C call. This script times it and EAIK interleaved: in each repeat both
+run over the same 200 poses, in an order that alternates between repeats, garbage collection
+off. One arm per family (the GSK-RB20, the UR5 and the arms of ``benchmarks/families.py``).
+Reported: µs per pose, median (p10 to p90) over the repeats, and screwik's time as a fraction of
+EAIK's (≤ 0.5 is the project's target). Written to ``benchmarks/onepose.md`` headed by the
+machine.
 """
 
 from __future__ import annotations
@@ -36,16 +34,6 @@ from screwik import catalog  # noqa: E402
 N_POSES = 200
 
 
-def _python_face(robot: Any) -> Any:
-    """A second solver of the same robot that never takes the C call."""
-    from screwik.solvers import solver_for
-
-    solver = solver_for(robot)
-    inner = getattr(solver, "inner", solver)  # a reversed arm's closed form
-    inner._one_address = 0
-    return solver
-
-
 def bench(robot: Any, repeats: int, rng: np.random.Generator) -> dict[str, Any] | None:
     eaik = Eaik.build(robot)
     if eaik is None:
@@ -53,31 +41,23 @@ def bench(robot: Any, repeats: int, rng: np.random.Generator) -> dict[str, Any] 
     T = robot.fk(sample_joints(robot, N_POSES, rng))
     poses = [np.ascontiguousarray(t) for t in T]
     eaik_poses = [np.ascontiguousarray(t) for t in eaik.convert(T)]
-    face = _python_face(robot)
-    ik, face_solve, eaik_ik = robot.ik, face.solve, eaik.solver.IK
-    for t in poses[:5]:  # compile / load both ways, check they agree
-        a, b = ik(t), face_solve(t)
-        assert np.array_equal(a.q, b.q, equal_nan=True), robot.name
+    ik, eaik_ik = robot.ik, eaik.solver.IK
 
     def run_c() -> None:
         for t in poses:
             ik(t)
 
-    def run_face() -> None:
-        for t in poses:
-            face_solve(t)
-
     def run_eaik() -> None:
         for t in eaik_poses:
             eaik_ik(t)
 
-    runs = {"C call": run_c, "Python face": run_face, "EAIK": run_eaik}
+    runs = {"C call": run_c, "EAIK": run_eaik}
     times: dict[str, list[float]] = {k: [] for k in runs}
     names = list(runs)
     gc.disable()
     try:
         for r in range(repeats):
-            order = names[r % 3 :] + names[: r % 3]
+            order = names[r % 2 :] + names[: r % 2]
             for k in order:
                 t0 = time.perf_counter()
                 runs[k]()
@@ -94,14 +74,13 @@ def bench(robot: Any, repeats: int, rng: np.random.Generator) -> dict[str, Any] 
 
 
 def render(rows: list[dict[str, Any]], info: dict[str, str], repeats: int) -> str:
-    lines = ["# One-pose IK: the C call, the Python face and EAIK", ""]
+    lines = ["# One-pose IK: the C call and EAIK", ""]
     lines += [f"- {k}: {v}" for k, v in info.items()]
     lines += [
         f"- {N_POSES} poses, {repeats} interleaved repeats (order rotating), seed 0",
         "",
-        "| arm | C call, µs | Python face, µs | EAIK `IK(T)`, µs | C call / EAIK | "
-        "Python face / EAIK |",
-        "|---|---|---|---|---|---|",
+        "| arm | C call, µs | EAIK `IK(T)`, µs | C call / EAIK |",
+        "|---|---|---|---|",
     ]
 
     def fmt(t: tuple[float, float, float]) -> str:
@@ -109,8 +88,8 @@ def render(rows: list[dict[str, Any]], info: dict[str, str], repeats: int) -> st
 
     for row in rows:
         lines.append(
-            f"| {row['robot']} | {fmt(row['C call'])} | {fmt(row['Python face'])} | "
-            f"{fmt(row['EAIK'])} | {row['C call ratio']:.2f}x | {row['Python face ratio']:.2f}x |"
+            f"| {row['robot']} | {fmt(row['C call'])} | {fmt(row['EAIK'])} | "
+            f"{row['C call ratio']:.2f}x |"
         )
     lines += [
         "",

@@ -132,7 +132,7 @@ def screwik_methods(problem: Problem) -> list[Method]:
     out.append(
         Method(
             "screwik NIKA-T",
-            "`robot.ik` / `robot.fk`: numba-compiled kernel, all 8 branches",
+            "`robot.ik` / `robot.fk`: C kernel, all 8 branches",
             solve=lambda k: rows(robot.ik(T[k])),
             ik=lambda k: robot.ik(T[k]),
             fk=lambda k: robot.fk(q[k]),
@@ -598,7 +598,7 @@ def render(methods: Sequence[Method], args: argparse.Namespace, n_check: int, n_
         "inputs are converted to each peer's frame and type before timing: EAIK and ssik-live "
         "take the pose with the tool rotation of their zero pose, py-opw-kinematics a scipy "
         "`RigidTransform` of its flange frame). One-time costs (ssik build, rtb's SymPy "
-        "derivation, numba's compile) are outside the timed calls and stated in the table. The "
+        "derivation) are outside the timed calls and stated in the table. The "
         "machine is shared: ratios from one run are what to compare.",
     ]
     return "\n".join(lines) + "\n"

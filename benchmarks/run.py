@@ -15,8 +15,8 @@ which screwik solves on the ideal model and refines. What is measured (see
   the way in from Python: the C call of ``screwik._onepose`` and the Python face);
 * batch throughput: ``robot.ik(T_batch)`` against EAIK's ``IK_batched(..., num_worker_threads =
   os.cpu_count())``, poses per second, after one untimed round the best and the median of 5;
-* first-call cost of screwik (import + first ``ik``), in subprocesses with a cold and a warm numba
-  cache;
+* first-call cost of screwik (import + first ``ik``), in two fresh subprocesses (the kernels are
+  compiled at install: nothing is compiled at run time);
 * accuracy on the same poses: the largest forward-kinematics error of the returned solutions, and
   the number of solutions per pose;
 * the calibrated variant: latency, throughput and accuracy of the refined solve, as a cost
@@ -82,7 +82,7 @@ def machine_info() -> dict[str, str]:
         except importlib.metadata.PackageNotFoundError:
             return "not installed"
 
-    import numba
+    from screwik._parallel import num_threads
 
     commit = "unknown"
     try:
@@ -106,7 +106,7 @@ def machine_info() -> dict[str, str]:
         "OS": f"{platform.system()} {platform.release()}",
         "Python": platform.python_version(),
         "numpy": version("numpy"),
-        "numba": f"{version('numba')} ({numba.config.NUMBA_NUM_THREADS} threads)",
+        "screwik threads": str(num_threads()),
         "EAIK": version("EAIK"),
         "screwik": f"{version('screwik')} (git {commit})",
     }
@@ -348,11 +348,12 @@ print(json.dumps({"import": t1 - t0, "first_ik": t2 - t1, "first_batch_ik": t3 -
 
 
 def first_call_times(robot_name: str) -> dict[str, dict[str, float]]:
-    """Import + first ``ik`` (single pose, then a batch) with a cold, then a warm numba cache."""
+    """Import + first ``ik`` (single pose, then a batch) in a fresh process, twice (the kernels
+    are compiled at install: there is no cache to warm; the second process shows the spread)."""
     out: dict[str, dict[str, float]] = {}
-    with tempfile.TemporaryDirectory(prefix="screwik-numba-cache-") as cache:
-        env = dict(os.environ, NUMBA_CACHE_DIR=cache)
-        for label in ("cold cache", "warm cache"):
+    with tempfile.TemporaryDirectory(prefix="screwik-first-call-") as home:
+        env = dict(os.environ, HOME=home)
+        for label in ("first process", "second process"):
             t0 = time.perf_counter()
             proc = subprocess.run(
                 [sys.executable, "-c", FIRST_CALL_SCRIPT, robot_name],
@@ -453,39 +454,31 @@ def recovered_fraction(robot: Any, q: np.ndarray, T: np.ndarray) -> float:
 
 
 def kernel_latency(robot: Any, T: np.ndarray, repeats: int) -> Latency | None:
-    """µs per pose of the family's one-pose kernel ``one(P, T, q, flags) -> float``
-    (the convention of screwik.solvers._base: the seed in q's first row) called from a
-    compiled loop: the solve without the way in from Python (the C call of screwik._onepose,
-    the Python face). A reversed arm's inner solver is timed on the inverted poses (the
-    reversal itself is numpy work outside the kernel)."""
-    from numba import njit
-
+    """µs per pose of the family's C kernel alone: the batch driver on the calling thread
+    (``screwik._onepose.solve_many`` with one thread) over the same poses, the solve without
+    the way in from Python of a one-pose call (the checks, the outputs, the result object). A
+    reversed arm's inner solver is timed on the inverted poses (the reversal itself is numpy
+    work outside the kernel)."""
+    from screwik import _onepose
     from screwik.solvers.reversed import ReversedSolver, inverse_poses
 
     solver = robot._ik_solver
     if isinstance(solver, ReversedSolver):
         solver, T = solver.inner, inverse_poses(T)
-    one = getattr(solver, "_one", None)
-    if one is None:
+    address = getattr(solver, "_address", None)
+    if address is None:
         return None
-
-    @njit(nogil=True)
-    def loop(one, P, T, q, flags):  # type: ignore[no-untyped-def]
-        total = 0.0
-        for m in range(T.shape[0]):
-            q[0, :] = 0.0  # the seed: zero, as robot.ik(T) without one
-            total += one(P, T[m], q, flags)
-        return total
-
-    q = np.empty((solver.n_solutions, 6))
-    flags = np.empty((4, solver.n_solutions), dtype=np.bool_)
-    args = (one, solver._params, np.ascontiguousarray(T), q, flags)
-    loop(*args)  # compile
+    n, K = T.shape[0], solver.n_solutions
+    args = (
+        address, solver._params, np.ascontiguousarray(T), np.zeros((1, 6)), np.empty((n, K, 6)),
+        np.empty((4, n, K), dtype=np.bool_), np.empty(n), np.empty(n, dtype=np.int8), 1,
+    )  # fmt: skip
+    _onepose.solve_many(*args)
     samples = []
     for _ in range(repeats):
         t0 = time.perf_counter()
-        loop(*args)
-        samples.append((time.perf_counter() - t0) / T.shape[0] * US_PER_S)
+        _onepose.solve_many(*args)
+        samples.append((time.perf_counter() - t0) / n * US_PER_S)
     return _summary(samples)
 
 
@@ -650,7 +643,7 @@ def bench_family(
     eaik = Eaik.build(robot)
     res: dict[str, Any] = {"robot": name}
 
-    print(f"[{name}] first-call cost (subprocesses, cold then warm numba cache) ...", flush=True)
+    print(f"[{name}] first-call cost (two fresh subprocesses) ...", flush=True)
     res["first_call"] = first_call_times(name)
 
     print(f"[{name}] accuracy on {accuracy_poses:,} random poses ...", flush=True)

@@ -63,7 +63,7 @@ def git_commit() -> str:
 
 def time_interleaved(rows: dict[str, Callable[[], object]], repeats: int) -> dict[str, np.ndarray]:
     """Seconds per call of each row, the rows alternating within every repeat."""
-    for fn in rows.values():  # warm: numba kernels loaded, caches filled
+    for fn in rows.values():  # warm: caches filled
         fn()
         fn()
     samples: dict[str, list[float]] = {name: [] for name in rows}
@@ -86,13 +86,12 @@ def time_interleaved(rows: dict[str, Callable[[], object]], repeats: int) -> dic
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("--repeats", type=int, default=500)
-    parser.add_argument("--threads", type=int, default=None, help="numba threads (default: all)")
+    parser.add_argument("--threads", type=int, default=None, help="screwik threads (default: all)")
     parser.add_argument("--output", type=Path, default=HERE / "trajectory_results.md")
     args = parser.parse_args(argv)
 
-    import numba
-
     from screwik import catalog
+    from screwik._parallel import num_threads, set_num_threads
     from screwik.paper import (
         PAPER_TIMING_PLATFORM,
         PAPER_TRAJECTORY_IK_TIME_MS,
@@ -102,7 +101,7 @@ def main(argv: list[str] | None = None) -> int:
     from screwik.trajectory import CartesianPath, follow
 
     if args.threads is not None:
-        numba.set_num_threads(args.threads)
+        set_num_threads(args.threads)
     robot = catalog.load("gsk-rb20")
     waypoints = paper_waypoints()
     n = PAPER_TRAJECTORY_POINTS
@@ -126,14 +125,13 @@ def main(argv: list[str] | None = None) -> int:
     result = whole()
     assert result.solved.all() and not result.branch_change.any()  # type: ignore[attr-defined]
 
-    threads = numba.get_num_threads()
+    threads = num_threads()
     threads_flag = f" --threads {args.threads}" if args.threads else ""
     header = [
         "# The paper's trajectory task, timed",
         "",
-        f"- CPU: {cpu_name()} ({os.cpu_count()} logical CPUs, numba threads: {threads}, "
-        f"threading layer: {numba.threading_layer()})",
-        f"- Python {platform.python_version()}, numpy {np.__version__}, numba {numba.__version__}"
+        f"- CPU: {cpu_name()} ({os.cpu_count()} logical CPUs, screwik threads: {threads})",
+        f"- Python {platform.python_version()}, numpy {np.__version__}"
         f"; commit {git_commit()}; {dt.date.today().isoformat()}",
         f"- {args.repeats} repeats, rows interleaved, gc off; command: "
         f"`python benchmarks/trajectory.py{threads_flag}`",

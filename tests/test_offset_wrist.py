@@ -717,7 +717,7 @@ def test_every_input_layout_is_solved_by_the_one_c_kernel() -> None:
     robot = catalog.load("gsk-rb20")
     solver = robot._ik_solver
     address = _base.core_kernel("offset_wrist")
-    assert solver._core_address == address and solver._one_address == address
+    assert solver._address == address
     joints = np.array([[0.3, -0.4, 0.5, 1.1, 0.0, -0.2], [0.1, 0.2, -0.3, 0.4, 0.5, 0.6]])
     batch = np.ascontiguousarray(robot.fk(np.vstack([joints, joints[:1]])))
     seeds = np.array([[0.0, 0.0, 0.0, 0.7, 0.0, 0.0]] * 3)

@@ -1,8 +1,8 @@
 """The one-pose C call (``screwik._onepose``): the same answers as the Python face, bit for bit.
 
 A one-pose ``robot.ik(T)`` of a compiled solver crosses from Python to its kernel in one C call
-(:mod:`screwik.solvers._base`). These tests hold it to the Python face it replaces, which stays
-in place for every input the C call is not made for, and for an install without the extension:
+(:mod:`screwik.solvers._base`). These tests hold it to the Python face, which converts and checks
+every input the C call is not made for, and to the batch driver:
 
 * on seeded random poses, poses at the wrist and shoulder singularities, poses out of reach and
   rounded ones, with and without a seed, the C call, the Python face and the batch kernel give
@@ -42,14 +42,9 @@ def _poses(robot, rng: np.random.Generator) -> list[tuple[np.ndarray, np.ndarray
 
 
 def _python_face(name: str):
-    """solve(T, seed) by the Python face of the arm's solver, without the C call: for a family
-    still in numba, its numba one-pose kernel (as without the extension); for a family of the C
-    core, which has no other kernel, the Python face's conversion of a pose and seed given as
-    lists, then the C kernel (the reference is then the batch, below)."""
+    """solve(T, seed) through the Python face's conversion of a pose and seed given as lists,
+    then the C kernel (the one kernel of the family: the reference is then the batch, below)."""
     solver = catalog.load(name)._ik_solver
-    if solver._core_address is None:
-        solver._one_address = 0  # as without the extension
-        return solver.solve
     return lambda T, seed: solver.solve(T.tolist(), None if seed is None else seed.tolist())
 
 
@@ -61,16 +56,15 @@ def _same(a, b) -> bool:
     )
 
 
-def test_the_extension_is_built() -> None:
-    """CI and every install with a C compiler build it (setup.py); without it one-pose IK is
-    ~0.5 µs slower. A failure here means the build skipped it: see pip's log for the compiler
-    error."""
-    from screwik import _onepose  # noqa: F401
+def test_every_family_kernel_is_in_the_table() -> None:
+    """The C core's table names every family the solvers ask for, with its slot count."""
+    from screwik import _onepose
 
-    assert _base._onepose is not None
-    robot = catalog.load("gsk-rb20")
-    robot.ik(np.eye(4))
-    assert robot._ik_solver._one_address
+    table = _onepose.kernels
+    for name, K in [("offset_wrist", 8), ("ur_type", 8), ("spherical_wrist", 8),
+                    ("three_parallel", 8), ("general", 16)]:  # fmt: skip
+        assert table[name][0] != 0 and table[name][1] == K, name
+    assert catalog.load("gsk-rb20")._ik_solver._address == table["offset_wrist"][0]
 
 
 @pytest.mark.parametrize("name", ARMS)
@@ -82,7 +76,6 @@ def test_c_call_equals_python_face_and_batch(name: str) -> None:
     checked = 0
     for T, seed in cases:
         c_call = robot.ik(T, seed)
-        assert robot._ik_solver._one_address, "the C call did not serve"
         face = python_face(T, seed)
         batch = robot.ik(T[None], None if seed is None else seed[None])
         assert _same(c_call, face), (T, seed)
@@ -209,12 +202,9 @@ def test_refused_poses_get_the_python_message(change, message: str) -> None:
     change(T)
     with pytest.raises(ValueError, match=message) as c_error:
         robot.ik(T)
-    if robot._ik_solver._core_address is None:
-        python_face = catalog.load("gsk-rb20")._ik_solver
-        python_face._one_address = 0
-        with pytest.raises(ValueError) as face_error:
-            python_face.solve(T)
-        assert str(c_error.value) == str(face_error.value)
+    with pytest.raises(ValueError) as face_error:  # the Python face's conversion, then C
+        robot._ik_solver.solve(T.tolist())
+    assert str(c_error.value) == str(face_error.value)
     # The Python face's message of the batch, which the C core's driver reports as a status.
     with pytest.raises(ValueError) as batch_error:
         robot.ik(T[None])
@@ -226,7 +216,7 @@ def test_misuse_of_the_c_function_is_an_error() -> None:
 
     solver = catalog.load("gsk-rb20")._ik_solver
     solver.solve(np.eye(4))
-    address, params = solver._one_address, solver._params
+    address, params = solver._address, solver._params
     with pytest.raises(TypeError, match="5 arguments"):
         _onepose.solve(address, params, np.eye(4))
     with pytest.raises(ValueError, match="K must be positive"):
@@ -241,18 +231,25 @@ def test_misuse_of_the_c_function_is_an_error() -> None:
 @pytest.mark.parametrize("returned", [-99.0, -0.5, float("nan")])
 def test_a_kernel_answer_that_is_no_status_is_an_error(returned: float) -> None:
     """Not a refusal screwik's kernels make (their -status is one of STATUS_MESSAGES): said, not
-    read as a message index or as an answer."""
-    from numba import cfunc
+    read as a message index or as an answer. The odd kernel is a C function made by ctypes with
+    the kernels' signature (kernels.h)."""
+    import ctypes
 
     from screwik import _onepose
 
-    def odd(P, n, T, q, flags):  # type: ignore[no-untyped-def]
-        return returned
-
-    kernel = cfunc(_base.c_signature())(odd)
+    signature = ctypes.CFUNCTYPE(
+        ctypes.c_double,
+        ctypes.POINTER(ctypes.c_double),
+        ctypes.c_ssize_t,
+        ctypes.POINTER(ctypes.c_double),
+        ctypes.POINTER(ctypes.c_double),
+        ctypes.POINTER(ctypes.c_bool),
+    )
+    kernel = signature(lambda P, n, T, q, flags: returned)
+    address = ctypes.cast(kernel, ctypes.c_void_p).value
     params = catalog.load("gsk-rb20")._ik_solver._params
     with pytest.raises(RuntimeError, match="unknown refusal"):
-        _onepose.solve(kernel.address, params, np.eye(4), 8, None)
+        _onepose.solve(address, params, np.eye(4), 8, None)
 
 
 def test_no_reference_leaked_or_lost() -> None:
@@ -260,15 +257,11 @@ def test_no_reference_leaked_or_lost() -> None:
     robot = catalog.load("ur5")
     T = robot.fk(np.full(6, 0.4))
     result = robot.ik(T)
-    if robot._ik_solver._core_address is None:
-        python_face = catalog.load("ur5")._ik_solver
-        python_face._one_address = 0
-        face = python_face.solve(T)
-    else:  # no Python face: a result built as it builds one (a new instance, fresh arrays)
-        face = object.__new__(type(result))
-        face.q = np.empty((8, 6))
-        face._flags = np.empty((result._flags.shape), dtype=np.bool_)
-        face._deviation = float(np.float64(result._deviation))
+    # A result built as the Python side builds one (a new instance, fresh arrays).
+    face = object.__new__(type(result))
+    face.q = np.empty((8, 6))
+    face._flags = np.empty((result._flags.shape), dtype=np.bool_)
+    face._deviation = float(np.float64(result._deviation))
     # The same counts as the result the Python face builds: held by the result alone.
     assert sys.getrefcount(result.q) == sys.getrefcount(face.q)
     assert sys.getrefcount(result._flags) == sys.getrefcount(face._flags)

@@ -66,7 +66,7 @@ def test_json_header_names_paper_robot_and_machine(report: dict) -> None:
     assert "10.1177/1729881420925645" in report["paper"]
     assert report["robot"] == "gsk-rb20"
     machine = report["machine"]
-    assert set(machine) >= {"cpu", "cores", "os", "python", "numpy", "numba"}
+    assert set(machine) >= {"cpu", "cores", "os", "python", "numpy", "screwik"}
     assert machine["numpy"] == np.__version__
     assert machine["python"].endswith(".".join(map(str, sys.version_info[:3])))
     keys = [s["key"] for s in report["sections"]]

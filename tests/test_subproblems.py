@@ -1271,16 +1271,25 @@ def test_c_loops_refuse_arrays_they_are_not_made_for() -> None:
         _onepose.sp4_many(v, v, v, np.ones(n), "tol", np.empty((n, 2)), ls, inf)
 
 
-def test_c_sp3_setup_is_the_numba_one() -> None:
-    """The solvers' set-up packs an sp3's constants with the C core's sp3_setup (offset wrist) or
-    numba's (the families still compiled by numba): the same numbers, bit for bit."""
+def test_c_sp3_setup_matches_its_definition() -> None:
+    """The solvers' set-up packs an sp3's constants with the C core's sp3_setup: (n_p, n_q, d_min,
+    d_max, cos φ, sin φ) of sp3's docstring, recomputed here with NumPy (p′, q′ the components
+    perpendicular to k, h = kᵀ(p − q), φ the angle from p′ to q′ about k)."""
     from screwik import _onepose
-    from screwik.subproblems import sp3_setup
 
     rng = np.random.default_rng(41)
     for _ in range(200):
         p, q = rng.normal(size=(2, 3)) * 10.0 ** rng.integers(-3, 4)
         k = rng.normal(size=3)
         k /= np.linalg.norm(k)
+        pp, qp = p - (k @ p) * k, q - (k @ q) * k
+        n_p, n_q, h = np.linalg.norm(pp), np.linalg.norm(qp), k @ (p - q)
+        want = (
+            n_p, n_q, np.hypot(n_p - n_q, h), np.hypot(n_p + n_q, h),
+            (pp @ qp) / (n_p * n_q), (k @ np.cross(pp, qp)) / (n_p * n_q),
+        )  # fmt: skip
         args = tuple(tuple(float(x) for x in v) for v in (p, q, k))
-        assert _onepose.sp3_setup(*args) == sp3_setup(*args)
+        got = _onepose.sp3_setup(*args)
+        scale = max(n_p, n_q, 1.0)
+        assert np.allclose(got[:4], want[:4], rtol=1e-13, atol=1e-15 * scale)
+        assert np.allclose(got[4:], want[4:], rtol=0, atol=1e-13)

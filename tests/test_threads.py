@@ -1,21 +1,16 @@
-"""Concurrent calls from several Python threads, under numba's thread-unsafe ``workqueue`` layer.
+"""Concurrent calls from several Python threads: every result equal to the same call made alone.
 
-``workqueue`` is what numba falls back to where neither TBB nor an OpenMP runtime is installed,
-and it aborts the process when two threads launch parallel kernels at once. screwik serialises
-its parallel launches there (:mod:`screwik._parallel`). The script runs in a subprocess, since
-the threading layer is chosen once per process (NUMBA_THREADING_LAYER=workqueue): 4 threads
-each run batched ``ik`` (closed form and the refined path of a calibrated arm), ``fk``,
-``jacobian`` and one-pose ``ik`` (whose C call releases the GIL during the kernel, with and
-without a seed), and every result must equal the same call made alone, before the threads.
-
-On main before the fix (2391ec4), and on 5da21c4 (without the calibrated arm, which that commit
-could not solve), the subprocess died of SIGABRT (return code -6): "Numba workqueue threading
-layer is terminating: Concurrent access has been detected".
+Every compiled batch of screwik starts its own threads with the GIL released and one-pose calls
+release the GIL during the kernel (:mod:`screwik._parallel`), so 4 Python threads running at
+once batched ``ik`` (closed form and the refined path of a calibrated arm), ``fk``, ``jacobian``
+and one-pose ``ik`` (with and without a seed) must each get what the same call gets alone,
+computed before the threads start. The script runs in a subprocess, so that a crash (the fate
+of the numba kernels' ``workqueue`` layer before 2391ec4: SIGABRT, "Concurrent access has been
+detected") fails the test rather than the test run.
 """
 
 from __future__ import annotations
 
-import os
 import subprocess
 import sys
 import textwrap
@@ -23,7 +18,6 @@ import textwrap
 SCRIPT = textwrap.dedent(
     """
     import threading
-    import numba
     import numpy as np
     from screwik import Robot, catalog
 
@@ -44,7 +38,6 @@ SCRIPT = textwrap.dedent(
         lambda m: np.stack([robot.ik(T, q[m, i]).q for i, T in enumerate(robot.fk(q[m, :300]))]),
     ]
     expected = [[job(m) for job in jobs] for m in range(4)]
-    assert numba.threading_layer() == "workqueue", numba.threading_layer()
     failures = []
 
     def work(m):
@@ -68,13 +61,11 @@ SCRIPT = textwrap.dedent(
 )
 
 
-def test_concurrent_batches_under_workqueue() -> None:
-    env = dict(os.environ, NUMBA_THREADING_LAYER="workqueue")
+def test_concurrent_calls_from_four_threads() -> None:
     proc = subprocess.run(
         [sys.executable, "-c", SCRIPT],
         capture_output=True,
         text=True,
-        env=env,
         timeout=600,
         check=False,
     )

@@ -297,7 +297,7 @@ def test_every_input_layout_is_solved_by_the_one_c_kernel() -> None:
     robot = make_arm("aligned6")
     solver = ThreeParallelSolver(robot)
     address = _base.core_kernel("three_parallel")
-    assert solver._core_address == address and solver._one_address == address
+    assert solver._address == address
     rng = np.random.default_rng(28)
     joints = uniform_joints(rng, 600)
     joints[:200:2, 4] = 0.0

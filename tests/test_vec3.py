@@ -1,4 +1,5 @@
-"""The compiled scalar helpers of screwik._vec3, checked against the standard library and NumPy."""
+"""The angle pass of the C core (``_core/vec3.h``: ``fast_atan2``, ``angles_from_cos_sin``), which
+turns every solver's (cos θ, sin θ) into θ, checked against the standard library and NumPy."""
 
 from __future__ import annotations
 
@@ -6,16 +7,13 @@ import math
 
 import numpy as np
 import pytest
-from numba import njit
 
-from screwik import _vec3 as v3
+from screwik._onepose import angles_from_cos_sin
 
 
-@njit
-def _atan2_all(y, x):
-    out = np.empty_like(y)
-    for i in range(y.size):
-        out[i] = v3.atan2(y[i], x[i])
+def _atan2_all(y: np.ndarray, x: np.ndarray) -> np.ndarray:
+    out = np.ascontiguousarray(x, dtype=np.float64).copy()
+    angles_from_cos_sin(out, np.ascontiguousarray(y, dtype=np.float64))
     return out
 
 
@@ -58,33 +56,27 @@ def test_atan2_agrees_with_libm_to_3_ulp() -> None:
 )
 def test_atan2_special_directions(y: float, x: float, want: float) -> None:
     """Axis and diagonal directions: exact values; the range is (−π, π]."""
-    assert v3.atan2(y, x) == pytest.approx(want, abs=1e-16)
+    assert _atan2_all(np.array([y]), np.array([x]))[0] == pytest.approx(want, abs=1e-16)
 
 
 def test_atan2_nan_propagates() -> None:
     """A missing branch (NaN cosine and sine) stays NaN after the angle pass."""
-    assert math.isnan(v3.atan2(math.nan, math.nan))
     cosines = np.array([math.nan, 1.0])
-    v3.angles_from_cos_sin(cosines, np.array([math.nan, 0.0]))
+    angles_from_cos_sin(cosines, np.array([math.nan, 0.0]))
     assert math.isnan(cosines[0]) and cosines[1] == 0.0
 
 
 def test_angles_from_cos_sin_matches_arctan2() -> None:
-    """The vectorised loop equals the scalar function elementwise (reference: NumPy)."""
+    """The vectorised loop equals NumPy's arctan2 of the same directions (odd length: the loop's
+    tail after its vector part)."""
     theta = np.random.default_rng(3).uniform(-math.pi, math.pi, 4097)
     out = np.cos(theta)
-    v3.angles_from_cos_sin(out, np.sin(theta))
+    angles_from_cos_sin(out, np.sin(theta))
     assert np.max(np.abs(out - theta)) < 1e-15
 
 
-def test_rotate_matches_exp_so3() -> None:
-    """Reference: screwik.lie.exp_so3 (NumPy Rodrigues, tested against a matrix exponential);
-    (cos θ, −sin θ) undoes the rotation."""
-    from screwik.lie import exp_so3
-
-    k = (0.0, 0.6, 0.8)
-    a = (0.3, -1.2, 2.0)
-    c, s = math.cos(0.7), math.sin(0.7)
-    R = exp_so3(0.7 * np.array(k))
-    assert np.allclose(v3.rotate(k, c, s, a), R @ np.array(a), atol=1e-15)
-    assert np.allclose(v3.rotate(k, c, -s, v3.rotate(k, c, s, a)), a, atol=1e-15)
+def test_bad_arrays_are_refused() -> None:
+    with pytest.raises(ValueError, match="sines"):
+        angles_from_cos_sin(np.zeros(3), np.zeros(4))
+    with pytest.raises(TypeError, match="cosines"):
+        angles_from_cos_sin(np.zeros(3, dtype=np.float32), np.zeros(3))

@@ -15,6 +15,7 @@ from closed_form_checks import fk_errors, joint_distance, spherical_wrist_arm, u
 from screwik import catalog
 from screwik.robot import Robot
 from screwik.solvers import offset_wrist, spherical_wrist
+from screwik.solvers._slots import field_offsets
 from screwik.solvers._wrist import orthogonal_sign
 from test_offset_wrist import make_robot
 
@@ -78,7 +79,7 @@ def _poses(robot: Robot, rng: np.random.Generator) -> np.ndarray:
 def test_shortcut_matches_the_sp2_route(name: str, monkeypatch: pytest.MonkeyPatch) -> None:
     robot = ARMS[name]()
     solver, reference = _with_and_without_shortcut(robot, monkeypatch)
-    field = MODULES[robot.family.value].SIGN46
+    field = field_offsets(MODULES[robot.family.value]._FIELDS)[0]["sign46"]
     assert solver._params[field] in (1.0, -1.0)  # these arms take the shortcut ...
     assert reference._params[field] == 0.0  # ... the reference does not
     rng = np.random.default_rng(7)

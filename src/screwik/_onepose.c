@@ -1,12 +1,14 @@
 /* screwik._onepose: the one-pose inverse kinematics call, from Python to a compiled kernel.
  *
- * A one-pose `robot.ik(T)` is a microsecond of compiled solve inside a boundary that cost as
- * much again when crossed from Python: numba's dispatch unboxes each array argument, NumPy's
- * `np.empty` parses its arguments, and the result object is built attribute by attribute. This
- * module crosses it once: `solve(address, params, T, K, seed)` checks T, allocates q (K, 6) and
- * the flags (N_FLAGS, K), writes the seed into q's first row, calls the kernel's C entry (a
- * numba `cfunc` at `address`, see screwik/solvers/_base.py) with the GIL released, and returns
- * the IKSolutions.
+ * The module of screwik's compiled core: this file holds the module, the one-pose call and the
+ * batch driver; the kernels and their other bindings are the files of src/screwik/_core.
+ *
+ * A one-pose `robot.ik(T)` is a microsecond of compiled solve inside a boundary that would cost
+ * as much again if crossed piece by piece from Python (NumPy's `np.empty` parsing its arguments,
+ * the result object built attribute by attribute). `solve(address, params, T, K, seed)` crosses it
+ * once: it checks T, allocates q (K, 6) and the flags (N_FLAGS, K), writes the seed into q's first
+ * row, calls the family's kernel at `address` (kernels.h, the table of kernels.c) with the GIL
+ * released, and returns the IKSolutions.
  *
  * It answers only the case it is made for and returns NotImplemented for every other input, which
  * the Python face then handles as before (conversion, checks, batches, their error messages):
@@ -164,7 +166,7 @@ solve(PyObject *self, PyObject *const *args, Py_ssize_t nargs)
     npy_bool *flags_data = (npy_bool *)PyArray_DATA((PyArrayObject *)flags);
     double error;
     /* The kernel touches no Python object (its inputs are copied or owned here, params is held by
-     * the caller): other threads run meanwhile, as numba's entry of a nogil kernel lets them. */
+     * the caller): other threads run meanwhile. */
     Py_BEGIN_ALLOW_THREADS
     error = kernel(params_data, n_params, pose, q_data, flags_data);
     Py_END_ALLOW_THREADS
@@ -424,7 +426,8 @@ PyInit__onepose(void)
         || PyModule_AddFunctions(m, SK_SUBPROBLEM_METHODS) < 0
         || PyModule_AddFunctions(m, SK_CHAIN_METHODS) < 0
         || PyModule_AddFunctions(m, SK_REFINED_METHODS) < 0
-        || PyModule_AddFunctions(m, SK_SP56_METHODS) < 0) {
+        || PyModule_AddFunctions(m, SK_SP56_METHODS) < 0
+        || PyModule_AddFunctions(m, SK_VEC3_METHODS) < 0) {
         Py_DECREF(m);
         return NULL;
     }

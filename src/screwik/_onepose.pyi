@@ -152,3 +152,6 @@ def sp5_many(
 def sp6_many(
     h: Any, k: Any, p: Any, d: Any, rtol: float, theta: Any, count: Any, ls: Any, inf: Any, /
 ) -> None: ...
+
+# bind_vec3.c: vec3.h's angle pass, for its tests
+def angles_from_cos_sin(cosines: Any, sines: Any, /) -> None: ...

@@ -1,40 +1,19 @@
-"""Launching numba's parallel kernels safely from any number of Python threads.
+"""How many threads screwik's compiled batches use: one place for the whole library.
 
-numba runs ``parallel=True`` kernels on one of three threading layers (numba's documentation,
-"The Threading Layers"): ``tbb`` and ``omp`` may be entered by several threads at once;
-``workqueue``, numba's own scheduler and the one it falls back to where neither TBB nor an
-OpenMP runtime is installed, may not: two Python threads launching parallel kernels at the same
-time abort the whole process ("Terminating: Concurrent access has been detected").
-
-:func:`launch` is how screwik starts every parallel numba kernel (batched IK of the families
-still compiled by numba, and the refinement of calibrated arms); the C core's batches (FK,
-Jacobians and the families ported to C) start their own threads with the GIL released, take
-their count from :func:`num_threads` and need no lock. :func:`launch` serialises the launches
-with one lock unless the active layer is known to be thread-safe; the layer is known only once
-numba has started it, so the first launch of a process is always serialised. One-pose calls run
-serially and never take the lock. What this guarantees: concurrent screwik calls from any number
-of threads are safe, on every layer; under ``workqueue`` their parallel parts take turns (each
-still uses every core). Parallel numba code of the application itself is not covered: under
-``workqueue`` it must not run at the same time as screwik's.
+Every batch of the C core (batched IK of every family, FK, Jacobians, the refinement of
+calibrated arms) starts its own threads with the GIL released (``src/screwik/_core/parallel.h``)
+and takes their count from :func:`batch_threads`: :func:`num_threads` for a batch of at least
+:data:`PARALLEL_MIN` items, the calling thread alone below. Calls from several Python threads at
+once are safe: each batch has its own threads and writes only its own outputs.
 """
 
 from __future__ import annotations
 
 import os
-import threading
-from collections.abc import Callable
-from typing import Any
 
-__all__ = [
-    "PARALLEL_MIN",
-    "THREAD_SAFE_LAYERS",
-    "batch_threads",
-    "launch",
-    "num_threads",
-    "set_num_threads",
-]
+__all__ = ["PARALLEL_MIN", "batch_threads", "num_threads", "set_num_threads"]
 
-#: Batches of fewer poses run on the calling thread (``serial`` kernel): ~0.5 µs a pose against
+#: Batches of fewer poses run on the calling thread: ~0.5 µs a pose against
 #: tens of µs to wake the thread pool, milliseconds when other processes hold the cores. Here,
 #: not in :mod:`screwik.solvers._base` (which re-exports it), so that :class:`screwik.Robot`'s
 #: FK and Jacobian read it without importing the solvers.
@@ -75,27 +54,3 @@ def set_num_threads(n: int | None) -> None:
     if n is not None and (not isinstance(n, int) or n < 1):
         raise ValueError(f"the number of threads must be a whole number >= 1, got {n!r}")
     _threads = n
-
-
-#: numba threading layers that parallel kernels may enter from several threads at once.
-THREAD_SAFE_LAYERS = frozenset({"tbb", "omp"})
-
-_LAUNCH_LOCK = threading.Lock()
-
-
-def _layer_is_thread_safe() -> bool:
-    import numba
-
-    try:
-        return numba.threading_layer() in THREAD_SAFE_LAYERS
-    except ValueError:  # no parallel kernel has run yet: the layer is not chosen
-        return False
-
-
-def launch(kernel: Callable[..., Any], *args: Any) -> Any:
-    """``kernel(*args)`` for a ``parallel=True`` kernel, serialised unless the threading layer
-    is thread-safe (module docstring)."""
-    if _layer_is_thread_safe():
-        return kernel(*args)
-    with _LAUNCH_LOCK:
-        return kernel(*args)

@@ -39,22 +39,17 @@ returns the one minimiser (``count`` 1), found numerically (Levenberg–Marquard
 a grid of starts), not in closed form.
 
 The batched functions broadcast over leading dimensions. They are solved by the C core's
-kernels (``src/screwik/_core/subproblems.h`` for sp1..sp4, ``sp56.h`` for sp5 and sp6, which the
-C solvers call one pose at a time); the numba scalar kernels below (``sp1_kernel`` ...
-``sp4_kernel``) are the same mathematics for the solvers still compiled by numba, to be deleted
-with their last caller.
+kernels (``src/screwik/_core/subproblems.h`` for sp1..sp4, ``sp56.h`` for sp5 and sp6), the same
+ones the solvers call one pose at a time.
 """
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
 
 import numpy as np
-from numba import njit
 from numpy.typing import ArrayLike, NDArray
 
-from . import _vec3 as v3
 from ._onepose import sp1_many as _sp1_many
 from ._onepose import sp2_many as _sp2_many
 from ._onepose import sp3_many as _sp3_many
@@ -65,191 +60,6 @@ from ._validation import as_float_array, as_unit_vectors, broadcast_batch
 from .tolerances import SOLVE_RTOL
 
 __all__ = ["SubproblemSolution", "sp1", "sp2", "sp3", "sp4", "sp5", "sp6"]
-
-_jit = njit(cache=True, nogil=True, error_model="numpy")
-# The kernels the solvers call many times per pose are inlined into them (numba-level inlining:
-# LLVM would keep them as calls, which pass every tuple through memory).
-_inline = njit(cache=True, nogil=True, error_model="numpy", inline="always")
-
-
-# --------------------------------------------------------------------------------------------
-# Scalar kernels. Each takes an absolute tolerance ``tol`` in the unit of its residual. An angle
-# is returned as a root ``(cos θ, sin θ)``: the kernels get both algebraically, the solvers build
-# rotations from them without calling sin or cos, and θ itself is computed once, at the end, by
-# the vectorised ``_vec3.atan2``.
-# --------------------------------------------------------------------------------------------
-
-
-@_inline
-def _root(c, s):
-    """The root (cos θ, sin θ) of the direction (c, s), not necessarily of unit length."""
-    r = v3.length2(c, s)
-    if r == 0.0:
-        return 1.0, 0.0
-    return c / r, s / r
-
-
-@_inline
-def sp1_kernel(p, q, k, tol):
-    """rot(k, θ) p = q. Returns (root, least_squares, infinite), root = (cos θ, sin θ).
-
-    θ = atan2(kᵀ(p′ × q′), p′ᵀq′) with p′, q′ the components of p, q perpendicular to k: the
-    minimiser of ‖rot(k, θ) p − q‖. Infinite when p′ or q′ vanishes (a point on the axis); θ = 0.
-    """
-    pp = v3.reject(p, k)
-    qp = v3.reject(q, k)
-    n_p = v3.norm(pp)
-    n_q = v3.norm(qp)
-    least_squares = abs(n_p - n_q) > tol or abs(v3.dot(k, p) - v3.dot(k, q)) > tol
-    infinite = n_p <= tol or n_q <= tol
-    if infinite:
-        return (1.0, 0.0), least_squares, True
-    # (p′ᵀq′)² + (kᵀ(p′ × q′))² = ‖p′‖² ‖q′‖² (Lagrange's identity): normalise without a sqrt.
-    r = n_p * n_q
-    return (v3.dot(pp, qp) / r, v3.dot(k, v3.cross(pp, qp)) / r), least_squares, False
-
-
-@_inline
-def _roots_about(cos_phi, sin_phi, cos_psi, sin_psi):
-    """The roots φ − ψ and φ + ψ from the cosines and sines of φ and ψ (angle-sum formulas)."""
-    root_a = _root(cos_phi * cos_psi + sin_phi * sin_psi, sin_phi * cos_psi - cos_phi * sin_psi)
-    root_b = _root(cos_phi * cos_psi - sin_phi * sin_psi, sin_phi * cos_psi + cos_phi * sin_psi)
-    return root_a, root_b
-
-
-@_inline
-def _cos_sin_equation(a, b, c, tol):
-    """a cos θ + b sin θ = c. Returns (root_a, root_b, least_squares, infinite, margin).
-
-    With ρ = hypot(a, b) and φ = atan2(b, a): θ = φ ∓ ψ, cos ψ = c / ρ and
-    sin ψ = √((ρ − c)(ρ + c)) / ρ (no cancellation near the double root). ``margin`` = ρ − |c|
-    is the distance from the double root (negative when there is no root); least squares when
-    margin < −tol (then θ = φ or φ + π, the minimiser of |a cos θ + b sin θ − c|, in both roots),
-    infinite when ρ ≤ tol (every θ gives the same residual |c|; θ = 0).
-    """
-    rho = v3.length2(a, b)
-    margin = rho - abs(c)
-    if rho <= tol:
-        zero = (1.0, 0.0)
-        return zero, zero, abs(c) > tol, True, margin
-    cos_phi, sin_phi = a / rho, b / rho
-    if margin < -tol:
-        best = _root(cos_phi, sin_phi) if c > 0.0 else _root(-cos_phi, -sin_phi)
-        return best, best, True, False, margin
-    cos_psi = min(1.0, max(-1.0, c / rho))
-    sin_psi = math.sqrt(max(margin, 0.0) * (rho + abs(c))) / rho
-    root_a, root_b = _roots_about(cos_phi, sin_phi, cos_psi, sin_psi)
-    return root_a, root_b, False, False, margin
-
-
-@_inline
-def sp4_kernel(h, p, k, d, tol):
-    """hᵀ rot(k, θ) p = d. Returns (root_a, root_b, least_squares, infinite, margin).
-
-    Expanding rot(k, θ) p = (kᵀp) k + cos θ p′ + sin θ (k × p) gives
-    (hᵀp′) cos θ + hᵀ(k × p) sin θ = d − (kᵀp)(kᵀh).
-    """
-    pp = v3.reject(p, k)
-    a = v3.dot(h, pp)
-    b = v3.dot(h, v3.cross(k, p))
-    c = d - v3.dot(k, p) * v3.dot(k, h)
-    return _cos_sin_equation(a, b, c, tol)
-
-
-@_inline
-def sp3_kernel(p, q, k, delta, tol):
-    """‖rot(k, θ) p − q‖ = δ. Returns (root_a, root_b, least_squares, infinite, margin).
-
-    With p′, q′ the components perpendicular to k (lengths n_p, n_q), h = kᵀ(p − q) and φ the
-    angle from p′ to q′ about k, the distance is √(n_p² + n_q² − 2 n_p n_q cos(θ − φ) + h²): it
-    runs from d_min = √((n_p − n_q)² + h²) to d_max = √((n_p + n_q)² + h²). The roots are
-    θ = φ ∓ ψ with the half-angle of ψ from products that do not cancel:
-    sin²(ψ/2) = (δ − d_min)(δ + d_min) / (4 n_p n_q) and
-    cos²(ψ/2) = (d_max − δ)(d_max + δ) / (4 n_p n_q).
-    Exactness is decided on δ itself: ``margin`` = min(δ − d_min, d_max − δ) (a length, negative
-    out of range); least squares when margin < −tol, and then the clamped half-angle gives the
-    minimiser (θ = φ or φ + π) in both roots.
-
-    Computed as ``sp3_solve(sp3_setup(p, q, k), delta, tol)``: a solver whose p, q, k are
-    constants of the robot calls :func:`sp3_setup` once and :func:`sp3_solve` per pose.
-    """
-    return sp3_solve(sp3_setup(p, q, k), delta, tol)
-
-
-@_inline
-def sp3_setup(p, q, k):
-    """The part of sp3 that depends on p, q, k only: (n_p, n_q, d_min, d_max, cos φ, sin φ)
-    (see :func:`sp3_kernel`; cos φ, sin φ are NaN when p′ or q′ vanishes)."""
-    pp = v3.reject(p, k)
-    qp = v3.reject(q, k)
-    n_p = v3.norm(pp)
-    n_q = v3.norm(qp)
-    height = v3.dot(k, v3.sub(p, q))
-    rho = n_p * n_q
-    return (
-        n_p,
-        n_q,
-        v3.length2(n_p - n_q, height),
-        v3.length2(n_p + n_q, height),
-        v3.dot(pp, qp) / rho,
-        v3.dot(k, v3.cross(pp, qp)) / rho,
-    )
-
-
-@_inline
-def sp3_solve(setup, delta, tol):
-    """sp3 for δ given :func:`sp3_setup`'s constants; returns as :func:`sp3_kernel` does."""
-    n_p, n_q, d_min, d_max, cos_phi, sin_phi = setup
-    margin = min(delta - d_min, d_max - delta)
-    if n_p <= tol or n_q <= tol:  # the distance does not depend on θ
-        zero = (1.0, 0.0)
-        return zero, zero, abs(delta - d_min) > tol, True, margin
-    sin_half2 = max(delta - d_min, 0.0) * (delta + d_min)
-    cos_half2 = max(d_max - delta, 0.0) * (d_max + delta)
-    norm_half = math.sqrt(sin_half2 + cos_half2)
-    sin_half = math.sqrt(sin_half2) / norm_half
-    cos_half = math.sqrt(cos_half2) / norm_half
-    root_a, root_b = _roots_about(
-        cos_phi,
-        sin_phi,
-        (cos_half - sin_half) * (cos_half + sin_half),
-        2.0 * sin_half * cos_half,
-    )
-    return root_a, root_b, margin < -tol, False, margin
-
-
-@_inline
-def sp2_kernel(p, q, k1, k2, tol):
-    """rot(k1, θ1) rot(k2, θ2) p = q.
-
-    Returns ((root1_a, root2_a), (root1_b, root2_b), least_squares, infinite, margin).
-
-    rot(k2, θ2) p = rot(k1, −θ1) q, and rot(k2, ·) keeps the k2-component, so φ = −θ1 solves the
-    sp4 k2ᵀ rot(k1, φ) q̂ = k2ᵀ p̂ (unit vectors p̂, q̂: that makes the least-squares answer the true
-    minimiser), then θ2 = sp1(p → rot(k1, φ) q about k2). ``infinite``: k1 ∥ k2, or q ∥ k1
-    (θ1 free, chosen 0), or p ∥ k2 (θ2 free, chosen 0). ``margin`` is the sp4's (dimensionless).
-    """
-    n_p = v3.norm(p)
-    n_q = v3.norm(q)
-    size = max(n_p, n_q)
-    if size <= tol:
-        zero = (1.0, 0.0)
-        return (zero, zero), (zero, zero), False, True, 0.0
-    unit_tol = tol / size
-    p_hat = v3.scale(1.0 / n_p, p) if n_p > tol else p
-    q_hat = v3.scale(1.0 / n_q, q) if n_q > tol else q
-    phi_a, phi_b, ls4, inf4, margin = sp4_kernel(k2, q_hat, k1, v3.dot(k2, p_hat), unit_tol)
-    t2a, ls_a, inf_a = sp1_kernel(p, v3.rotate(k1, phi_a[0], phi_a[1], q), k2, tol)
-    t2b, ls_b, inf_b = sp1_kernel(p, v3.rotate(k1, phi_b[0], phi_b[1], q), k2, tol)
-    t1a = (phi_a[0], -phi_a[1])  # θ1 = −φ
-    t1b = (phi_b[0], -phi_b[1])
-    least_squares = ls4 or ls_a or ls_b or abs(n_p - n_q) > tol
-    return (t1a, t2a), (t1b, t2b), least_squares, inf4 or inf_a or inf_b, margin
-
-
-# --------------------------------------------------------------------------------------------
-# Public API.
-# --------------------------------------------------------------------------------------------
 
 
 @dataclass(frozen=True)

@@ -126,7 +126,7 @@ sp5_rows(const double *const v[7], double rtol, double *theta, npy_intp *count, 
         for (npy_intp i = start; i < stop; i++) {
             vec3 a = v3_at(v[0], 3 * i), b = v3_at(v[1], 3 * i), c = v3_at(v[2], 3 * i);
             vec3 q = v3_at(v[3], 3 * i);
-            double size = max_py(max_py(max_py(v3_norm(a), v3_norm(b)), v3_norm(c)), v3_norm(q));
+            double size = py_max(py_max(py_max(v3_norm(a), v3_norm(b)), v3_norm(c)), v3_norm(q));
             sp5_result r = sp5_kernel(a, b, c, q, v3_at(v[4], 3 * i), v3_at(v[5], 3 * i),
                                       v3_at(v[6], 3 * i), rtol * size, zero, zero, zero);
             count[i] = r.count;
@@ -188,12 +188,12 @@ sp6_rows(const double *h, const double *k, const double *p, const double *d, dou
         npy_intp stop = start + BLOCK < n ? start + BLOCK : n;
         for (npy_intp i = start; i < stop; i++) {
             vec3 hi[4], ki[4], pi[4];
-            double size = max_py(fabs(d[2 * i]), fabs(d[2 * i + 1]));
+            double size = py_max(fabs(d[2 * i]), fabs(d[2 * i + 1]));
             for (int j = 0; j < 4; j++) {
                 hi[j] = v3_at(h, 12 * i + 3 * j);
                 ki[j] = v3_at(k, 12 * i + 3 * j);
                 pi[j] = v3_at(p, 12 * i + 3 * j);
-                size = max_py(size, v3_norm(hi[j]) * v3_norm(pi[j]));
+                size = py_max(size, v3_norm(hi[j]) * v3_norm(pi[j]));
             }
             circles_result r =
                 sp6_kernel(hi, ki, pi, d[2 * i], d[2 * i + 1], rtol * size, zero, zero);

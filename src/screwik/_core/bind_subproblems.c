@@ -64,7 +64,7 @@ sp1_rows(const double *p, const double *q, const double *k, double rtol, double 
         npy_intp stop = start + BLOCK < n ? start + BLOCK : n;
         for (npy_intp i = start; i < stop; i++) {
             vec3 pi = row(p, i), qi = row(q, i);
-            sp1_result r = sp1_kernel(pi, qi, row(k, i), rtol * max_py(v3_norm(pi), v3_norm(qi)));
+            sp1_result r = sp1_kernel(pi, qi, row(k, i), rtol * py_max(v3_norm(pi), v3_norm(qi)));
             theta[i] = r.root.c;
             sines[i - start] = r.root.s;
             ls[i] = r.least_squares;
@@ -112,7 +112,7 @@ sp2_rows(const double *p, const double *q, const double *k1, const double *k2, d
         for (npy_intp i = start; i < stop; i++) {
             vec3 pi = row(p, i), qi = row(q, i);
             sp2_result r = sp2_kernel(pi, qi, row(k1, i), row(k2, i),
-                                      rtol * max_py(v3_norm(pi), v3_norm(qi)));
+                                      rtol * py_max(v3_norm(pi), v3_norm(qi)));
             const root2 roots[4] = {r.a[0], r.a[1], r.b[0], r.b[1]};
             for (int j = 0; j < 4; j++) {
                 theta[4 * i + j] = roots[j].c;
@@ -165,11 +165,11 @@ two_roots_rows(bool is_sp3, const double *a, const double *b, const double *k, c
             vec3 ai = row(a, i), bi = row(b, i);
             sp4_result r;
             if (is_sp3) {
-                double size = max_py(max_py(v3_norm(ai), v3_norm(bi)), fabs(d[i]));
+                double size = py_max(py_max(v3_norm(ai), v3_norm(bi)), fabs(d[i]));
                 r = sp3_kernel(ai, bi, row(k, i), d[i], rtol * size);
             }
             else {
-                double size = max_py(v3_norm(ai) * v3_norm(bi), fabs(d[i]));
+                double size = py_max(v3_norm(ai) * v3_norm(bi), fabs(d[i]));
                 r = sp4_kernel(ai, bi, row(k, i), d[i], rtol * size);
             }
             theta[2 * i] = r.a.c;

@@ -18,11 +18,6 @@
 #include "layout.h"
 #include "vec3.h"
 
-/* max and min as Python (and numba) evaluate them: the first argument unless the second is
- * strictly larger (smaller); a NaN second argument is ignored, a NaN first one kept. */
-static inline double py_max(double a, double b) { return b > a ? b : a; }
-static inline double py_min(double a, double b) { return b < a ? b : a; }
-
 /* Rotation R and translation t of exp(ξ̂_i θ), given c = cos θ, s = sin θ. */
 static inline void chain_joint(const double *C, int i, double c, double s, mat3 *R, vec3 *t)
 {

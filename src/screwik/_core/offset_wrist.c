@@ -57,7 +57,7 @@ static inline elbow_result elbow(const double *P, root2 root1, vec3 p_wrist)
     double lateral = v3_dot(v3_rotate(w1, root1.c, root1.s, w2), to_target);
     double d12 = P[D12];
     double delta = sqrt(
-        max_py(v3_dot(to_target, to_target) - lateral * lateral + d12 * d12, 0.0));
+        py_max(v3_dot(to_target, to_target) - lateral * lateral + d12 * d12, 0.0));
     out.r = sp3_solve(sp3_consts_at(P, ELBOW_SP3), delta, P[TOL_LEN]);
     return out;
 }
@@ -85,8 +85,8 @@ static gap_value gap(const double k[6], double d12, double rho_min, double rho_m
     double dt = k[1] * c - k[0] * s;
     double n = k[3] * c + k[4] * s + k[5];
     double dn = k[4] * c - k[3] * s;
-    double rho = sqrt(max_py(n - t * t, 0.0));
-    double e = rho - min_py(max_py(rho, rho_min), rho_max);
+    double rho = sqrt(py_max(n - t * t, 0.0));
+    double e = rho - py_min(py_max(rho, rho_min), rho_max);
     double de = 0.0;
     if (e != 0.0 && rho > 0.0) {
         de = (dn - 2.0 * t * dt) / (2.0 * rho);
@@ -148,7 +148,7 @@ static shoulder_result closest_shoulder(const double *P, vec3 p_wrist, root2 roo
     double m = b;
     for (int iteration = 0; iteration < MAX_SECANT; iteration++) {
         m = (a * gb - b * ga) / (gb - ga);
-        if (!(min_py(a, b) < m && m < max_py(a, b))) { /* round-off at the end: bisect */
+        if (!(py_min(a, b) < m && m < py_max(a, b))) { /* round-off at the end: bisect */
             m = 0.5 * (a + b);
         }
         double gm = gap(k, d12, rho_min, rho_max, m).df;

@@ -41,6 +41,8 @@
 #include <math.h>
 #include <stdbool.h>
 
+#include "vec3.h"
+
 #define POLY_EPS DBL_EPSILON
 /* Safeguarded Newton halves the bracket at least every other step: 2 × 64 bisections of a
  * bracket within [-1, 1] reach the spacing of float64 anywhere in it. */
@@ -141,11 +143,6 @@ static inline double poly_scaled_value(const double c[5], int n, double x, doubl
     return v;
 }
 
-/* Python's min and max as numba compiles them (the first argument unless the second compares
- * smaller, larger): the numba original's choices with NaN. */
-static inline double poly_min(double a, double b) { return b < a ? b : a; }
-static inline double poly_max(double a, double b) { return b > a ? b : a; }
-
 static inline double poly_sign(double v) { return v > 0.0 ? 1.0 : (v < 0.0 ? -1.0 : 0.0); }
 
 /* ---------------------------------------------------------------------------------------------
@@ -186,8 +183,8 @@ static inline double poly_rtsafe(const double c[5], int n, double a, double b, d
         return fabs(fa) <= fabs(fb) ? a : b;
     }
     double neg = fa < 0.0 ? a : b, pos = fa < 0.0 ? b : a;
-    double lo_b = poly_min(a, b), hi_b = poly_max(a, b);
-    double falsi = poly_min(poly_max(a - fa * (b - a) / (fb - fa), lo_b), hi_b);
+    double lo_b = py_min(a, b), hi_b = py_max(a, b);
+    double falsi = py_min(py_max(a - fa * (b - a) / (fb - fa), lo_b), hi_b);
     double x = (lo_b < start && start < hi_b) ? start : falsi;
     double step_old = hi_b - lo_b, step = step_old;
     for (int it = 0; it < POLY_MAX_STEPS; it++) {
@@ -201,8 +198,8 @@ static inline double poly_rtsafe(const double c[5], int n, double a, double b, d
         else {
             pos = x;
         }
-        double lo = poly_min(neg, pos), hi = poly_max(neg, pos);
-        if (hi - lo <= 2.0 * POLY_EPS * poly_max(fabs(lo), fabs(hi))) {
+        double lo = py_min(neg, pos), hi = py_max(neg, pos);
+        if (hi - lo <= 2.0 * POLY_EPS * py_max(fabs(lo), fabs(hi))) {
             return x;
         }
         double x_new = poly_split(lo, hi);
@@ -256,7 +253,7 @@ static inline double poly_bracket_root(const double c[5], int n, double lo, doub
     poly_reversal(c, n, r);
     double y_a = isinf(hi) ? 0.0 : 1.0 / hi; /* x in [1, inf] or [-inf, -1] -> y in [-1, 1] */
     double y_b = isinf(lo) ? 0.0 : 1.0 / lo;
-    double y = poly_rtsafe(r, n, poly_min(y_a, y_b), poly_max(y_a, y_b), 1.0 / start);
+    double y = poly_rtsafe(r, n, py_min(y_a, y_b), py_max(y_a, y_b), 1.0 / start);
     return 1.0 / y;
 }
 
@@ -375,8 +372,8 @@ static inline poly_roots poly_quadratic(const double c[5], double touch)
         double q = -0.5 * (c1 + copysign(sqrt(disc), c1));
         double r1 = poly_newton_step(c, q / c2), r2 = poly_newton_step(c, c0 / q);
         out.count = out.n_simple = 2;
-        out.roots[0] = out.simple[0] = poly_min(r1, r2);
-        out.roots[1] = out.simple[1] = poly_max(r1, r2);
+        out.roots[0] = out.simple[0] = py_min(r1, r2);
+        out.roots[1] = out.simple[1] = py_max(r1, r2);
         return out;
     }
     double x = -c1 / (2.0 * c2);
@@ -433,7 +430,7 @@ static inline double poly_resolvent_root(double A, double B, double C)
     }
     else if (P < 0.0) { /* three real roots: the largest of Viète's */
         double r = sqrt(-P / 3.0);
-        w = 2.0 * r * cos(acos(poly_min(poly_max(-0.5 * Q / (r * r * r), -1.0), 1.0)) / 3.0);
+        w = 2.0 * r * cos(acos(py_min(py_max(-0.5 * Q / (r * r * r), -1.0), 1.0)) / 3.0);
     }
     else {
         w = 0.0;
@@ -605,7 +602,7 @@ static inline bool poly_quartic_fast(const double c[5], double touch, poly_roots
             return false;
         }
         double want = ((centre < roots[0]) == (centre < roots[1])) ? sign : -sign;
-        if (!poly_clear_sign(c, centre, want, POLY_FAST_MARGIN * poly_max(touch, POLY_EPS))) {
+        if (!poly_clear_sign(c, centre, want, POLY_FAST_MARGIN * py_max(touch, POLY_EPS))) {
             return false;
         }
         out->count = 2;
@@ -637,7 +634,7 @@ static inline poly_roots real_roots_path(const double coefficients[5], double to
 {
     double big = fabs(coefficients[0]);
     for (int i = 1; i < 5; i++) {
-        big = poly_max(big, fabs(coefficients[i]));
+        big = py_max(big, fabs(coefficients[i]));
     }
     if (big == 0.0) {
         poly_roots out = poly_no_roots();

@@ -189,7 +189,7 @@ static inline int circle_fit(mat2 B, vec2 r, double tol, root2 out[4], double *r
         vec2 bw = mat_root(B, roots[i]);
         double value = length2(bw.x - r.x, bw.y - r.y);
         values[i] = value;
-        best = min_py(best, value);
+        best = py_min(best, value);
     }
     int n = 0;
     for (int i = 0; i < count; i++) {
@@ -444,7 +444,7 @@ static inline double levenberg_marquardt(int kind, const double P[21], root2 *u_
             ju = ju_new;
             jw = jw_new;
             value = value_new;
-            mu = max_py(0.3 * mu, SP56_EPS * (h11 + h22));
+            mu = py_max(0.3 * mu, SP56_EPS * (h11 + h22));
         }
         else {
             mu *= 10.0;
@@ -573,7 +573,7 @@ static inline circles_result circles_kernel(mat2 U, mat2 W, vec2 e, double tol, 
     root_duo cands[4];
     int count;
     bool infinite = false;
-    if (min_py(sigma_u, sigma_w) <= tol) {
+    if (py_min(sigma_u, sigma_w) <= tol) {
         if (sigma_u <= sigma_w) {
             count = decouple(U, W, e, tol, free_u, free_w, cands, &infinite);
         }
@@ -679,7 +679,7 @@ typedef struct {
 static inline sp5_result sp5_kernel(vec3 p0, vec3 p1, vec3 p2, vec3 p3, vec3 k1, vec3 k2, vec3 k3,
                                     double tol, root2 free1, root2 free2, root2 free3)
 {
-    double L = max_py(v3_norm(p0) + v3_norm(p1), v3_norm(p2) + v3_norm(p3));
+    double L = py_max(v3_norm(p0) + v3_norm(p1), v3_norm(p2) + v3_norm(p3));
     if (L == 0.0) {
         L = 1.0;
     }

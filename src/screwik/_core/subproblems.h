@@ -12,16 +12,13 @@
  * are unit_root, roots_about and cos_sin_equation here (C reserves file-scope names that begin
  * with an underscore).
  *
- * max_py / min_py are Python's (and numba's) max(a, b) / min(a, b): a unless b is strictly
- * larger / smaller, which the ports keep so that a NaN takes the same way through them.
+ * py_max / py_min (vec3.h) are Python's max(a, b) / min(a, b), which the kernels keep so that a
+ * NaN takes the same way through them as through the original.
  */
 #ifndef SCREWIK_SUBPROBLEMS_H
 #define SCREWIK_SUBPROBLEMS_H
 
 #include "vec3.h"
-
-static inline double max_py(double a, double b) { return b > a ? b : a; }
-static inline double min_py(double a, double b) { return b < a ? b : a; }
 
 /* sp1: one root and its flags. */
 typedef struct {
@@ -121,8 +118,8 @@ static inline sp4_result cos_sin_equation(double a, double b, double c, double t
         root2 best = c > 0.0 ? unit_root(cos_phi, sin_phi) : unit_root(-cos_phi, -sin_phi);
         return (sp4_result){best, best, true, false, margin};
     }
-    double cos_psi = min_py(1.0, max_py(-1.0, c / rho));
-    double sin_psi = sqrt(max_py(margin, 0.0) * (rho + fabs(c))) / rho;
+    double cos_psi = py_min(1.0, py_max(-1.0, c / rho));
+    double sin_psi = sqrt(py_max(margin, 0.0) * (rho + fabs(c))) / rho;
     root_pair roots = roots_about(cos_phi, sin_phi, cos_psi, sin_psi);
     return (sp4_result){roots.a, roots.b, false, false, margin};
 }
@@ -162,13 +159,13 @@ static inline sp3_consts sp3_setup(vec3 p, vec3 q, vec3 k)
 /* sp3 for δ given sp3_setup's constants; returns as sp3_kernel does. */
 static inline sp3_result sp3_solve(sp3_consts setup, double delta, double tol)
 {
-    double margin = min_py(delta - setup.d_min, setup.d_max - delta);
+    double margin = py_min(delta - setup.d_min, setup.d_max - delta);
     if (setup.n_p <= tol || setup.n_q <= tol) { /* the distance does not depend on θ */
         root2 zero = {1.0, 0.0};
         return (sp3_result){zero, zero, fabs(delta - setup.d_min) > tol, true, margin};
     }
-    double sin_half2 = max_py(delta - setup.d_min, 0.0) * (delta + setup.d_min);
-    double cos_half2 = max_py(setup.d_max - delta, 0.0) * (setup.d_max + delta);
+    double sin_half2 = py_max(delta - setup.d_min, 0.0) * (delta + setup.d_min);
+    double cos_half2 = py_max(setup.d_max - delta, 0.0) * (setup.d_max + delta);
     double norm_half = sqrt(sin_half2 + cos_half2);
     double sin_half = sqrt(sin_half2) / norm_half;
     double cos_half = sqrt(cos_half2) / norm_half;
@@ -207,7 +204,7 @@ static inline sp2_result sp2_kernel(vec3 p, vec3 q, vec3 k1, vec3 k2, double tol
 {
     double n_p = v3_norm(p);
     double n_q = v3_norm(q);
-    double size = max_py(n_p, n_q);
+    double size = py_max(n_p, n_q);
     if (size <= tol) {
         root2 zero = {1.0, 0.0};
         return (sp2_result){{zero, zero}, {zero, zero}, false, true, 0.0};

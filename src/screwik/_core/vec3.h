@@ -62,6 +62,12 @@ static inline mat3 m3_mul(mat3 A, mat3 B)
     }
     return out;
 }
+/* max and min as Python evaluates them (the semantics the kernels were written in): the first
+ * argument unless the second is strictly larger (smaller); a NaN second argument is ignored, a
+ * NaN first one kept. */
+static inline double py_max(double a, double b) { return b > a ? b : a; }
+static inline double py_min(double a, double b) { return b < a ? b : a; }
+
 /* √(a² + b²) (the kernels' numbers are far from overflow, so no libm hypot). */
 static inline double length2(double a, double b) { return sqrt(a * a + b * b); }
 

@@ -301,7 +301,7 @@ def section_table2(ctx: PaperContext) -> Section:
 def _machine_line(machine: dict[str, Any]) -> str:
     return (
         f"{machine['cpu']}, {machine['cores']} cores, {machine['os']}, Python "
-        f"{machine['python']}, numpy {machine['numpy']}, numba {machine['numba']}"
+        f"{machine['python']}, numpy {machine['numpy']}, screwik {machine['screwik']}"
     )
 
 
@@ -360,7 +360,7 @@ def section_figure8(ctx: PaperContext) -> Section:
     lines += [
         "",
         "what each time includes: NIKA-T is screwik's robot.ik / robot.fk (input checks, the",
-        "numba-compiled kernels, the result object); the IK of G-PK, DQ, DH and LM and the FK of",
+        "compiled C kernels, the result object); the IK of G-PK, DQ, DH and LM and the FK of",
         "DQ and DH are plain-Python/NumPy reference implementations (screwik.paper.baselines) run",
         "by the interpreter, input checks included (G-PK's and LM's FK is robot.fk, the POE of",
         "NIKA-T); the paper's times are MATLAB's. The ratios to NIKA-T compare compiled with",

@@ -63,12 +63,11 @@ from typing import TYPE_CHECKING
 import numpy as np
 from numpy.typing import NDArray
 
-from .. import _vec3 as v3
 from .._onepose import sp3_setup
 from ..families import Family, common_point, point_line_distance, require
 from ..tolerances import SINGULAR_RTOL, SOLVE_RTOL
 from ._base import KernelSolver
-from ._slots import field_offsets, pack_fields
+from ._slots import as_tuple, pack_fields
 from ._wrist import orthogonal_sign
 
 if TYPE_CHECKING:
@@ -87,14 +86,6 @@ _FIELDS = (
     ("w1xo", 3), ("cos12", 1), ("rho_min", 1), ("rho_max", 1), ("sign46", 1),
     ("elbow_sp3", 6),
 )  # fmt: skip
-_OFFSET = field_offsets(_FIELDS)[0]
-# The fields' offsets, in _FIELDS order (the C kernel reads the same, from offset_wrist_fields.h).
-(
-    W1, Q1, W2, W3, OFFSET, Q2S, Q3S, Q12, CS, C_TOOL, W6_TOOL, X6_TOOL, W4, W5, W6, X6,
-    D_LAT, D12, REACH, OFFSET_LEN, TOL_LEN, SING_LEN, TOL_UNIT, SING_UNIT, LENGTH_SCALE, W1XW2,
-    W1XO, COS12, RHO_MIN, RHO_MAX, SIGN46,
-    ELBOW_SP3,
-) = (_OFFSET[name] for name, _ in _FIELDS)  # fmt: skip
 
 
 @dataclass(frozen=True)
@@ -202,8 +193,8 @@ class OffsetWristGeometry:
             "rho_min": abs(elbow - shoulder), "rho_max": elbow + shoulder,
             "sign46": orthogonal_sign(self.w4, self.w5, self.w6),
             "elbow_sp3": sp3_setup(
-                v3.as_tuple(cs - self.q3_shifted), v3.as_tuple(self.q12 - self.q3_shifted),
-                v3.as_tuple(self.w3),
+                as_tuple(cs - self.q3_shifted), as_tuple(self.q12 - self.q3_shifted),
+                as_tuple(self.w3),
             ),
         }  # fmt: skip
         return pack_fields(_FIELDS, values)

@@ -44,12 +44,11 @@ from typing import TYPE_CHECKING
 import numpy as np
 from numpy.typing import NDArray
 
-from .. import _vec3 as v3
+from .._onepose import sp3_setup
 from ..families import Family, axis_pairs, common_point, point_line_distance, require
-from ..subproblems import sp3_setup
 from ..tolerances import NEAR_FAMILY_RTOL, SINGULAR_RTOL, SOLVE_RTOL
 from ._base import KernelSolver
-from ._slots import field_offsets, pack_fields
+from ._slots import as_tuple, pack_fields
 from ._wrist import orthogonal_sign
 
 if TYPE_CHECKING:
@@ -69,13 +68,6 @@ _FIELDS = (
     ("x6", 3), ("tol_len", 1), ("sing_len", 1), ("tol_unit", 1), ("sing_unit", 1),
     ("length_scale", 1), ("sign46", 1), ("meet12_sp3", 6),
 )  # fmt: skip
-_OFFSET = field_offsets(_FIELDS)[0]
-# The fields' offsets, in _FIELDS order (the C kernel reads the same, from the header
-# spherical_wrist_fields.h that setup.py writes from _FIELDS).
-(
-    MODE, W1, W2, W3, Q1, Q2, Q3, MEET, C, C_TOOL, W6_TOOL, X6_TOOL, W4, W5, W6, X6,
-    TOL_LEN, SING_LEN, TOL_UNIT, SING_UNIT, LENGTH_SCALE, SIGN46, MEET12_SP3,
-) = (_OFFSET[name] for name, _ in _FIELDS)  # fmt: skip
 
 
 def _feet(
@@ -209,8 +201,8 @@ class SphericalWristGeometry:
             "tol_unit": SOLVE_RTOL, "sing_unit": SINGULAR_RTOL, "length_scale": L,
             "sign46": orthogonal_sign(self.w4, self.w5, self.w6),
             "meet12_sp3": sp3_setup(
-                v3.as_tuple(self.wrist_centre - self.q3), v3.as_tuple(self.meet - self.q3),
-                v3.as_tuple(self.w3),
+                as_tuple(self.wrist_centre - self.q3), as_tuple(self.meet - self.q3),
+                as_tuple(self.w3),
             ),
         }  # fmt: skip
         return pack_fields(_FIELDS, values)

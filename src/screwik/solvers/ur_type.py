@@ -92,7 +92,7 @@ from numpy.typing import NDArray
 from ..families import Family, common_point, require
 from ..tolerances import SINGULAR_RTOL, SOLVE_RTOL
 from ._base import KernelSolver
-from ._slots import field_offsets, pack_fields
+from ._slots import pack_fields
 
 if TYPE_CHECKING:
     from ..robot import Robot
@@ -109,12 +109,6 @@ _FIELDS = (
     ("sign3", 1), ("sign4", 1), ("tol_len", 1), ("sing_len", 1), ("tol_unit", 1),
     ("sing_unit", 1), ("length_scale", 1),
 )  # fmt: skip
-_OFFSET = field_offsets(_FIELDS)[0]
-# The fields' offsets, in _FIELDS order (the C kernel reads the same, from ur_type_fields.h).
-(
-    W1, Q1, W2, W3, W5, W6, X6, R2, R3_R2, R4_R3, R2_R3, C_R4, C_TOOL, W6_TOOL, X6_TOOL, D_LAT,
-    ELBOW_MIN, ELBOW_MAX, SIGN3, SIGN4, TOL_LEN, SING_LEN, TOL_UNIT, SING_UNIT, LENGTH_SCALE,
-) = (_OFFSET[name] for name, _ in _FIELDS)  # fmt: skip
 
 
 def _in_plane(x: NDArray[np.float64], origin: NDArray[np.float64], normal: NDArray[np.float64]):

@@ -4,7 +4,7 @@ The baselines work one pose at a time on a handful of 3-vectors. Tuples and ``ma
 fraction of a microsecond per operation where NumPy's small-array calls cost about a microsecond
 each (``np.cross`` tens of them), so the reference methods stay readable without being slowed by
 the array machinery. Nothing here is compiled: the baselines are the methods as a user would write
-them in Python, not screwik's numba kernels (:mod:`screwik._vec3`).
+them in Python, not screwik's C kernels (``src/screwik/_core/vec3.h``).
 """
 
 from __future__ import annotations

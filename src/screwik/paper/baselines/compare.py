@@ -3,7 +3,7 @@
 Liao et al. ("Experiment and verification") solve the pose of eq. (23) with NIKA-T and the three
 published methods, report the "first group" solution each finds (Table 2) and the time of each
 method's forward and inverse kinematics (Figure 8, MATLAB R2015a on an Intel i5-3337U). This
-module does the same with screwik's NIKA-T (:meth:`screwik.Robot.ik`, compiled by numba) and the
+module does the same with screwik's NIKA-T (:meth:`screwik.Robot.ik`, screwik's C core) and the
 reference implementations of :mod:`screwik.paper.baselines` (plain Python and NumPy), plus the
 numerical baseline, all on the same machine in one run:
 
@@ -12,7 +12,7 @@ numerical baseline, all on the same machine in one run:
   errors and the FK error of that solution;
 * :func:`time_methods` — FK and IK time per call: samples interleaved across the methods (so that
   all share the machine's state), garbage collector off, median and best of the samples;
-* :func:`machine_description` — CPU model, cores, OS, Python, numpy, numba.
+* :func:`machine_description` — CPU model, cores, OS, Python, numpy, screwik.
 """
 
 from __future__ import annotations
@@ -93,7 +93,7 @@ def comparison_methods(robot: Robot, numerical_seed: FloatArray | None = None) -
     lm = NumericalIK(robot)
     seed = np.zeros(6) if numerical_seed is None else np.asarray(numerical_seed, dtype=float)
     return [
-        Method("NIKA-T", "screwik, numba-compiled kernel", "POE", robot.ik, robot.fk),
+        Method("NIKA-T", "screwik, C kernel", "POE", robot.ik, robot.fk),
         Method("G-PK", "plain-Python reference", "POE", gpk.solve, gpk.fk),
         Method("DQ", "plain-Python reference", "dual-quaternion product", dq.solve, dq.fk),
         Method("DH", "plain-Python reference", "D-H product", dh.solve, dh.fk),
@@ -257,7 +257,7 @@ def _version(distribution: str) -> str:
 
 
 def machine_description() -> dict[str, Any]:
-    """The machine and software the timings ran on: CPU, cores, OS, Python, numpy, numba."""
+    """The machine and software the timings ran on: CPU, cores, OS, Python, numpy, screwik."""
     try:
         cores = len(os.sched_getaffinity(0))
     except AttributeError:  # not on Linux
@@ -268,6 +268,5 @@ def machine_description() -> dict[str, Any]:
         "os": f"{platform.system()} {platform.release()}",
         "python": f"{platform.python_implementation()} {platform.python_version()}",
         "numpy": _version("numpy"),
-        "numba": _version("numba"),
         "screwik": _version("screwik"),
     }
