@@ -12,6 +12,7 @@ against finite differences in test_robot.py).
 from __future__ import annotations
 
 import math
+from pathlib import Path
 from typing import Any
 
 import numpy as np
@@ -287,3 +288,12 @@ def check_unit_independence(
     np.testing.assert_array_equal(a.valid, b.valid)
     np.testing.assert_array_equal(a.least_squares, b.least_squares)
     np.testing.assert_allclose(wrap(a.q[a.valid] - b.q[b.valid]), 0.0, atol=1e-9)
+
+
+def core_header(name: str) -> Path:
+    """A header setup.py generated into this checkout's ``src/screwik/_core`` when it built the
+    C core (``pip install .`` builds in the source tree): the tests compare it with the Python
+    layouts it was written from, whether screwik is installed editable or not."""
+    header = Path(__file__).resolve().parents[1] / "src" / "screwik" / "_core" / name
+    assert header.exists(), f"{header} was not generated: build the C core (pip install .)"
+    return header

@@ -13,6 +13,7 @@ import math
 import numpy as np
 import pytest
 
+from closed_form_checks import core_header
 from reference import calibrated, check_refined_round_trip, recovered, worst_fk_error
 from screwik import catalog, classify
 from screwik.families import Family, family_matches, ideal_model
@@ -206,14 +207,11 @@ def test_refined_layout_header_matches_the_packed_fields() -> None:
     """The offsets the C refinement reads (_core/layout.h, REFINED_*, written by setup.py) are
     those RefinedSolver packs, and every retry step has its place (the last field)."""
     import re
-    from pathlib import Path
 
     from screwik.solvers import refined
     from screwik.solvers._slots import field_offsets
 
-    header = Path(refined.__file__).parents[1] / "_core" / "layout.h"
-    if not header.exists():
-        pytest.skip("an installed screwik: no C sources beside it")
+    header = core_header("layout.h")
     macros = dict(re.findall(r"#define (\w+) (\d+)", header.read_text()))
     offsets, total = field_offsets(refined._FIELDS)
     want = {f"REFINED_{name.upper()}": offset for name, offset in offsets.items()}

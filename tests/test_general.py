@@ -14,6 +14,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
+from closed_form_checks import core_header
 from reference_general import (
     configuration_kind,
     eigen_count,
@@ -296,15 +297,12 @@ def test_layout_header_matches_the_packed_fields() -> None:
     built) are those _pack writes: a _FIELDS or chain layout edited without rebuilding fails
     here rather than solving garbage."""
     import re
-    from pathlib import Path
 
     from screwik import _chain
     from screwik.solvers import general
     from screwik.solvers._slots import field_offsets
 
-    header = Path(general.__file__).parents[1] / "_core" / "layout.h"
-    if not header.exists():
-        pytest.skip("an installed screwik: no C sources beside it")
+    header = core_header("layout.h")
     macros = dict(re.findall(r"#define (\w+) (\d+)", header.read_text()))
     offsets, total = field_offsets(general._FIELDS)
     want = {f"GENERAL_{name.upper()}": offset for name, offset in offsets.items()}

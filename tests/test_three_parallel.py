@@ -23,6 +23,7 @@ from closed_form_checks import (
     check_batch_equals_single_calls,
     check_round_trip,
     check_unit_independence,
+    core_header,
     fk_errors,
     joint_distance,
     one_pose,
@@ -334,14 +335,11 @@ def test_layout_header_matches_the_packed_fields() -> None:
     when the core is built) are those pack() writes: a _FIELDS edited without rebuilding fails
     here rather than solving garbage."""
     import re
-    from pathlib import Path
 
     from screwik.solvers import three_parallel as tp
     from screwik.solvers._slots import field_offsets
 
-    header = Path(tp.__file__).parents[1] / "_core" / "layout.h"
-    if not header.exists():
-        pytest.skip("an installed screwik: no C sources beside it")
+    header = core_header("layout.h")
     macros = dict(re.findall(r"#define (\w+) (\d+)", header.read_text()))
     offsets, total = field_offsets(tp._FIELDS)
     want = {f"THREE_PARALLEL_{name.upper()}": offset for name, offset in offsets.items()}
