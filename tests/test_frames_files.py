@@ -239,3 +239,55 @@ def test_missing_file_and_bad_save_suffix(tmp_path: Path) -> None:
 def test_rot_axis_reference_is_a_rotation() -> None:
     """The reference helper itself: Rot(z, π/2) maps x to y."""
     np.testing.assert_allclose(rot_axis((0, 0, 1), np.pi / 2)[:3, 0], (0, 1, 0), atol=1e-15)
+
+
+# ------------------------------------------------------------------------------ readers are data
+
+
+def _runtime_imports(module: Path) -> set[str]:
+    """The modules a source file imports when it runs (imports under TYPE_CHECKING left out),
+    relative imports written with their dots."""
+    import ast
+
+    tree = ast.parse(module.read_text(encoding="utf-8"))
+    typing_only: set[int] = set()
+    for node in ast.walk(tree):
+        if isinstance(node, ast.If) and "TYPE_CHECKING" in ast.unparse(node.test):
+            typing_only.update(id(n) for child in node.body for n in ast.walk(child))
+    names = set()
+    for node in ast.walk(tree):
+        if id(node) in typing_only:
+            continue
+        if isinstance(node, ast.ImportFrom):
+            base = "." * node.level + (node.module or "")
+            names.add(base)
+            names.update(f"{base}.{alias.name}".replace("..", ".") for alias in node.names)
+        elif isinstance(node, ast.Import):
+            names.update(alias.name for alias in node.names)
+    return names
+
+
+@pytest.mark.parametrize("module", ["urdf.py", "robot_files.py"])
+def test_readers_do_not_import_the_robot_module(module: str) -> None:
+    """The readers return plain data and Robot builds itself: no import cycle with robot.py."""
+    import screwik
+
+    imports = _runtime_imports(Path(screwik.__file__).parent / module)
+    assert imports  # the parse saw the file's imports
+    assert not {".robot", "screwik.robot", ".Robot", "screwik.Robot"} & imports, imports
+
+
+def test_readers_return_the_data_robot_builds_itself_from(tmp_path: Path) -> None:
+    from screwik.robot_files import read_robot_file, write_robot_file
+    from screwik.urdf import read_urdf
+
+    data = read_urdf(DATA / "kuka_kr16_2.urdf")
+    assert isinstance(data, dict) and data["length_unit"] == "m"
+    assert {"axes", "points", "home", "joint_limits", "name", "source"} < set(data)
+    np.testing.assert_array_equal(
+        Robot.from_dict(data).fk(Q), Robot.from_urdf(DATA / "kuka_kr16_2.urdf").fk(Q)
+    )
+    robot = catalog.load("ur5")
+    write_robot_file(robot.to_dict(), tmp_path / "arm.json")
+    assert read_robot_file(tmp_path / "arm.json") == json.loads(json.dumps(robot.to_dict()))
+    assert read_robot_file(DATA / "kuka_kr16_2.urdf")["source"] == data["source"]

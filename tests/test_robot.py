@@ -210,6 +210,41 @@ def test_from_mdh_with_offsets_base_and_tool_equals_chain() -> None:
         np.testing.assert_allclose(robot.fk(q), T_ref, rtol=0.0, atol=1e-12)
 
 
+# Link tables read under both conventions: each must give the FK of its own plainly multiplied
+# chain. The UR5 and the Puma (AKB) tables above, the KUKA KR6 R700 sixx's standard table (a
+# shoulder offset and a negative d), and a seeded table of arbitrary numbers with offsets.
+KR6_A = (0.025, 0.335, 0.025, 0.0, 0.0, 0.0)
+KR6_ALPHA = (-np.pi / 2, 0.0, -np.pi / 2, np.pi / 2, -np.pi / 2, 0.0)
+KR6_D = (0.4, 0.0, 0.0, 0.365, 0.0, 0.08)
+_RNG_TABLE = np.random.default_rng(2025).uniform(-1.0, 1.0, size=(4, 6))
+LINK_TABLES = {
+    "ur5": (UR5_A, UR5_ALPHA, UR5_D, None),
+    "puma-akb": (AKB_A, AKB_ALPHA, AKB_D, None),
+    "kr6-dh": (KR6_A, KR6_ALPHA, KR6_D, (0.0, -np.pi / 2, 0.0, 0.0, 0.0, np.pi)),
+    "seeded": tuple(_RNG_TABLE),
+}
+
+
+@pytest.mark.parametrize("convention", ["dh", "mdh"])
+@pytest.mark.parametrize("table", sorted(LINK_TABLES))
+def test_both_conventions_equal_their_link_products_on_several_arms(
+    convention: str, table: str
+) -> None:
+    """from_dh and from_mdh share one body: each still gives its own convention's chain."""
+    a, alpha, d, offsets = LINK_TABLES[table]
+    offsets_arr = np.zeros(6) if offsets is None else np.asarray(offsets)
+    link = dh_standard if convention == "dh" else dh_modified
+    build = Robot.from_dh if convention == "dh" else Robot.from_mdh
+    rng = np.random.default_rng(31)
+    T_world_base = random_pose(rng, 0.4)
+    T_flange_tool = random_pose(rng, 0.1)
+    robot = build(a, alpha, d, offsets, base=T_world_base, tool=T_flange_tool)
+    for q in rng.uniform(-np.pi, np.pi, size=(50, 6)):
+        links = [link(q[i] + offsets_arr[i], d[i], a[i], alpha[i]) for i in range(6)]
+        T_ref = T_world_base @ chain(links) @ T_flange_tool
+        np.testing.assert_allclose(robot.fk(q), T_ref, rtol=0.0, atol=1e-12)
+
+
 def test_standard_and_modified_dh_are_not_interchangeable() -> None:
     """The two conventions give different arms from the same numbers: the checks can fail."""
     std = Robot.from_dh(AKB_A, AKB_ALPHA, AKB_D)

@@ -17,9 +17,10 @@ the constructor itself) runs the same checks.
 from __future__ import annotations
 
 import os
-from collections.abc import Mapping
-from dataclasses import dataclass
+from collections.abc import Callable, Mapping
+from dataclasses import dataclass, replace
 from functools import cached_property
+from pathlib import Path
 from types import MappingProxyType
 from typing import TYPE_CHECKING, Any
 
@@ -32,6 +33,8 @@ from ._onepose import fk_one as _fk_one
 from ._onepose import jacobian_batch as _jacobian_batch
 from ._parallel import batch_threads
 from ._validation import FloatArray, as_float_array, as_poses, as_unit_vectors, real_array
+from .robot_files import read_robot_file, write_robot_file
+from .urdf import read_urdf
 
 if TYPE_CHECKING:
     from .families import Family
@@ -121,6 +124,25 @@ def _trans(x: float, y: float, z: float) -> FloatArray:
     T = np.eye(4)
     T[:3, 3] = (x, y, z)
     return T
+
+
+#: A link convention: ``(a, α, d, offset) -> (A_i(0), T_link_joint)``, the link's transform at
+#: zero joints and the frame within it whose z axis joint i turns about.
+_Link = Callable[[float, float, float, float], tuple[FloatArray, FloatArray]]
+
+
+def _dh_link(a: float, alpha: float, d: float, offset: float) -> tuple[FloatArray, FloatArray]:
+    """Standard D-H: ``A_i = Rz(offset) · Tz(d) · Tx(a) · Rx(α)``; joint i turns about z of the
+    frame before the link (frame i−1)."""
+    A_i = _rot_z(offset) @ _trans(0.0, 0.0, d) @ _trans(a, 0.0, 0.0) @ _rot_x(alpha)
+    return A_i, np.eye(4)
+
+
+def _mdh_link(a: float, alpha: float, d: float, offset: float) -> tuple[FloatArray, FloatArray]:
+    """Modified (Craig) D-H: ``A_i = Rx(α_{i−1}) · Tx(a_{i−1}) · Rz(offset) · Tz(d)``; joint i
+    turns about z of the frame after the link (frame i)."""
+    A_i = _rot_x(alpha) @ _trans(a, 0.0, 0.0) @ _rot_z(offset) @ _trans(0.0, 0.0, d)
+    return A_i, A_i
 
 
 def _dh_table(
@@ -289,26 +311,14 @@ class Robot:
         -------
         Robot
         """
-        a_arr, alpha_arr, d_arr, offset_arr = _dh_table(a, alpha, d, theta_offset)
-        T_base_frame0, T_frame6_tool = _base_tool(base, tool)
-        axes = np.empty((N_JOINTS, 3))
-        points = np.empty((N_JOINTS, 3))
-        T_base_frame = T_base_frame0.copy()  # frame i-1 at zero joints
-        for i in range(N_JOINTS):
-            axes[i] = T_base_frame[:3, 2]
-            points[i] = T_base_frame[:3, 3]
-            A_i = (
-                _rot_z(offset_arr[i])
-                @ _trans(0.0, 0.0, d_arr[i])
-                @ _trans(a_arr[i], 0.0, 0.0)
-                @ _rot_x(alpha_arr[i])
-            )
-            T_base_frame = T_base_frame @ A_i
-        home = T_base_frame @ T_frame6_tool
-        return cls.from_poe(
-            axes,
-            points,
-            home,
+        return cls._from_link_table(
+            _dh_link,
+            a,
+            alpha,
+            d,
+            theta_offset,
+            base=base,
+            tool=tool,
             joint_limits=joint_limits,
             name=name,
             source=source,
@@ -357,21 +367,54 @@ class Robot:
         -------
         Robot
         """
+        return cls._from_link_table(
+            _mdh_link,
+            a,
+            alpha,
+            d,
+            theta_offset,
+            base=base,
+            tool=tool,
+            joint_limits=joint_limits,
+            name=name,
+            source=source,
+            length_unit=length_unit,
+        )
+
+    @classmethod
+    def _from_link_table(
+        cls,
+        link: _Link,
+        a: ArrayLike,
+        alpha: ArrayLike,
+        d: ArrayLike,
+        theta_offset: ArrayLike | None,
+        *,
+        base: ArrayLike | None,
+        tool: ArrayLike | None,
+        joint_limits: ArrayLike | None,
+        name: str | None,
+        source: str | None,
+        length_unit: str,
+    ) -> Robot:
+        """The body of :meth:`from_dh` and :meth:`from_mdh`, for the convention ``link``.
+
+        Walks the chain at zero joints, ``T ← T · A_i(0)`` from ``T = base``; joint i's axis and
+        point are the z axis and the origin of ``T · T_link_joint``, the frame it turns in
+        (``link`` returns ``A_i(0)`` and that frame within the link), and ``home = T · tool``
+        after the sixth link.
+        """
         a_arr, alpha_arr, d_arr, offset_arr = _dh_table(a, alpha, d, theta_offset)
         T_base_frame0, T_frame6_tool = _base_tool(base, tool)
         axes = np.empty((N_JOINTS, 3))
         points = np.empty((N_JOINTS, 3))
-        T_base_frame = T_base_frame0.copy()
+        T_base_frame = T_base_frame0.copy()  # frame i-1 at zero joints
         for i in range(N_JOINTS):
-            A_i = (
-                _rot_x(alpha_arr[i])
-                @ _trans(a_arr[i], 0.0, 0.0)
-                @ _rot_z(offset_arr[i])
-                @ _trans(0.0, 0.0, d_arr[i])
-            )
-            T_base_frame = T_base_frame @ A_i  # frame i at zero joints
-            axes[i] = T_base_frame[:3, 2]
-            points[i] = T_base_frame[:3, 3]
+            A_i, T_link_joint = link(a_arr[i], alpha_arr[i], d_arr[i], offset_arr[i])
+            T_base_joint = T_base_frame @ T_link_joint
+            axes[i] = T_base_joint[:3, 2]
+            points[i] = T_base_joint[:3, 3]
+            T_base_frame = T_base_frame @ A_i
         home = T_base_frame @ T_frame6_tool
         return cls.from_poe(
             axes,
@@ -411,25 +454,9 @@ class Robot:
             continuous joints (prismatic, mimic, fewer, more), or an ambiguous default tip (the
             message lists the candidate links).
         """
-        from .urdf import robot_from_urdf
-
-        return robot_from_urdf(urdf, base_link=base_link, tip_link=tip_link)
+        return cls.from_dict(read_urdf(urdf, base_link=base_link, tip_link=tip_link))
 
     # ------------------------------------------------------------------ frames and units
-
-    def _replaced(self, **changes: Any) -> Robot:
-        """A new robot with the given fields changed (checked again by the constructor)."""
-        fields: dict[str, Any] = {
-            "axes": self.axes,
-            "points": self.points,
-            "home": self.home,
-            "joint_limits": self.joint_limits,
-            "name": self.name,
-            "source": self.source,
-            "length_unit": self.length_unit,
-        }
-        fields.update(changes)
-        return type(self)(**fields)
 
     def with_tool(self, T_flange_tcp: ArrayLike) -> Robot:
         """The same arm with a tool centre point: ``fk`` returns ``T_base_tcp = T_base_flange ·
@@ -451,7 +478,7 @@ class Robot:
             If ``T_flange_tcp`` is not a (4, 4) rigid transform.
         """
         T = as_poses(_exact(T_flange_tcp, "T_flange_tcp", (4, 4)), "T_flange_tcp")
-        return self._replaced(home=self.home @ T)
+        return replace(self, home=self.home @ T)
 
     def with_base(self, T_world_base: ArrayLike) -> Robot:
         """The same arm expressed in a world frame: ``fk`` returns ``T_world_base · T_base_tool``.
@@ -476,9 +503,7 @@ class Robot:
         """
         T = as_poses(_exact(T_world_base, "T_world_base", (4, 4)), "T_world_base")
         R, t = T[:3, :3], T[:3, 3]
-        return self._replaced(
-            axes=self.axes @ R.T, points=self.points @ R.T + t, home=T @ self.home
-        )
+        return replace(self, axes=self.axes @ R.T, points=self.points @ R.T + t, home=T @ self.home)
 
     def scaled(self, factor: float, *, unit: str | None = None) -> Robot:
         """The arm with every length multiplied by ``factor`` (axis points, home translation).
@@ -514,7 +539,7 @@ class Robot:
             )
         home = self.home.copy()
         home[:3, 3] *= f
-        return self._replaced(points=self.points * f, home=home, length_unit=new_unit)
+        return replace(self, points=self.points * f, home=home, length_unit=new_unit)
 
     def in_unit(self, unit: str) -> Robot:
         """The same arm with its lengths in ``unit`` (``"m"``, ``"cm"`` or ``"mm"``).
@@ -774,9 +799,11 @@ class Robot:
             malformed (the message gives line and column), or its content fails the checks of
             :meth:`from_dict` or :meth:`from_urdf`.
         """
-        from .robot_files import load_robot
-
-        return load_robot(path)
+        data = read_robot_file(path)
+        try:
+            return cls.from_dict(data)
+        except ValueError as exc:
+            raise ValueError(f"robot file {Path(path)}: {exc}") from None
 
     def save(self, path: str | os.PathLike[str]) -> None:
         """Write the robot as JSON (:meth:`to_dict`) to ``path``, which must end in ``.json``.
@@ -786,9 +813,7 @@ class Robot:
         ValueError
             If the suffix is not ``.json`` or the file cannot be written.
         """
-        from .robot_files import save_robot
-
-        save_robot(self, path)
+        write_robot_file(self.to_dict(), path)
 
     def __repr__(self) -> str:
         return f"Robot(name={self.name!r})"

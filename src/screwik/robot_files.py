@@ -6,24 +6,28 @@ The JSON file is :meth:`Robot.to_dict` (with its ``format`` and ``version`` keys
 =========  ==============================================================
 suffix     read as
 =========  ==============================================================
-``.json``  :meth:`Robot.from_dict` of the parsed file
-``.urdf``  :meth:`Robot.from_urdf` with the default base and tip links
+``.json``  the parsed file, for :meth:`Robot.from_dict`
+``.urdf``  :func:`screwik.urdf.read_urdf` with the default base and tip links
 =========  ==============================================================
 
-Anything else is a ``ValueError`` that names the suffixes; ``save`` writes ``.json`` only.
+Anything else is a ``ValueError`` that names the suffixes; ``save`` writes ``.json`` only. The
+readers return plain data and the writer takes it; :class:`~screwik.Robot` builds itself from the
+data and checks it, so that this module does not depend on :mod:`screwik.robot`.
 """
 
 from __future__ import annotations
 
 import json
 import os
+from collections.abc import Mapping
 from pathlib import Path
+from typing import Any
 
-from .robot import Robot
+from .urdf import read_urdf
 
-__all__ = ["READERS", "load_robot", "save_robot"]
+__all__ = ["READERS", "read_robot_file", "write_robot_file"]
 
-#: The suffixes :func:`load_robot` reads, and what it reads them as.
+#: The suffixes :func:`read_robot_file` reads, and what it reads them as.
 READERS = {".json": "screwik robot JSON (Robot.save)", ".urdf": "URDF (Robot.from_urdf)"}
 
 
@@ -37,14 +41,21 @@ def _suffixes() -> str:
     return ", ".join(f"{s} ({what})" for s, what in READERS.items())
 
 
-def load_robot(path: str | os.PathLike[str]) -> Robot:
-    """Read a robot from a ``.json`` or ``.urdf`` file (see the module docstring).
+def read_robot_file(path: str | os.PathLike[str]) -> Any:
+    """The robot data of a ``.json`` or ``.urdf`` file (see the module docstring), unchecked.
+
+    Returns
+    -------
+    object
+        For ``.json`` the parsed JSON value (a dict in the layout of :meth:`Robot.to_dict` when
+        the file is a robot file; :meth:`Robot.from_dict` checks it), for ``.urdf`` the dict of
+        :func:`~screwik.urdf.read_urdf`.
 
     Raises
     ------
     ValueError
-        Unknown suffix, a file that cannot be read, malformed JSON (with line and column), or
-        content that :meth:`Robot.from_dict` / :meth:`Robot.from_urdf` refuses.
+        Unknown suffix, a file that cannot be read, malformed JSON (with line and column), or a
+        URDF that :func:`~screwik.urdf.read_urdf` refuses.
     """
     file = _path(path, "robot file")
     suffix = file.suffix.lower()
@@ -53,7 +64,7 @@ def load_robot(path: str | os.PathLike[str]) -> Robot:
             f"cannot read robot file {file}: unknown suffix {file.suffix!r}; known: {_suffixes()}"
         )
     if suffix == ".urdf":
-        return Robot.from_urdf(file)
+        return read_urdf(file)
     try:
         text = file.read_text(encoding="utf-8")
     except OSError as exc:
@@ -61,20 +72,16 @@ def load_robot(path: str | os.PathLike[str]) -> Robot:
     except UnicodeDecodeError as exc:
         raise ValueError(f"robot file {file} is not UTF-8 text: {exc}") from None
     try:
-        data = json.loads(text)
+        return json.loads(text)
     except json.JSONDecodeError as exc:
         raise ValueError(
             f"robot file {file} is not valid JSON: {exc.msg} at line {exc.lineno}, "
             f"column {exc.colno}"
         ) from None
-    try:
-        return Robot.from_dict(data)
-    except ValueError as exc:
-        raise ValueError(f"robot file {file}: {exc}") from None
 
 
-def save_robot(robot: Robot, path: str | os.PathLike[str]) -> None:
-    """Write ``robot`` as JSON to ``path`` (which must end in ``.json``).
+def write_robot_file(data: Mapping[str, Any], path: str | os.PathLike[str]) -> None:
+    """Write robot ``data`` (:meth:`Robot.to_dict`) as JSON to ``path`` (ending in ``.json``).
 
     Raises
     ------
@@ -87,7 +94,7 @@ def save_robot(robot: Robot, path: str | os.PathLike[str]) -> None:
             f"cannot save robot as {file}: robots are saved as JSON, use a .json suffix "
             "(URDF is read, not written)"
         )
-    text = json.dumps(robot.to_dict(), indent=2, allow_nan=False) + "\n"
+    text = json.dumps(data, indent=2, allow_nan=False) + "\n"
     try:
         file.write_text(text, encoding="utf-8")
     except OSError as exc:

@@ -1,4 +1,4 @@
-"""Robots from URDF: the six revolute joints between two links, as a POE :class:`~screwik.Robot`.
+"""Robots from URDF: the six revolute joints between two links, read as POE data.
 
 What is read
 ------------
@@ -20,6 +20,9 @@ leaves, or none, are a ``ValueError`` that lists the leaves). Walking it at zero
   geometry, between moving joints part of the links, after the last one part of the tool frame.
 
 ``home`` is ``T`` at the tip. The robot is in ``base_link``'s frame and in metres (URDF's unit).
+:func:`read_urdf` returns these as plain data in the layout of :meth:`Robot.to_dict
+<screwik.Robot.to_dict>`, and :meth:`Robot.from_urdf <screwik.Robot.from_urdf>` builds the robot
+from them, so that this module does not depend on :mod:`screwik.robot`.
 
 Limits
 ------
@@ -50,13 +53,16 @@ import math
 import os
 import xml.etree.ElementTree as ET
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 
 from ._validation import FloatArray
-from .robot import N_JOINTS, Robot
 
-__all__ = ["robot_from_urdf", "rotation_from_rpy"]
+__all__ = ["read_urdf", "rotation_from_rpy"]
+
+#: The moving joints of the chain that is read: the six joints of a :class:`~screwik.Robot`.
+N_JOINTS = 6
 
 _MOVING = frozenset({"revolute", "continuous"})
 _JOINT_TYPES = frozenset({"revolute", "continuous", "prismatic", "fixed", "floating", "planar"})
@@ -300,14 +306,15 @@ def _check_chain(chain: list[_Joint], base: str, tip: str, where: str) -> None:
         )
 
 
-def robot_from_urdf(
+def read_urdf(
     urdf: str | os.PathLike[str] | bytes,
     base_link: str | None = None,
     tip_link: str | None = None,
-) -> Robot:
+) -> dict[str, Any]:
     """The POE model of the six-joint chain from ``base_link`` to ``tip_link`` of a URDF.
 
-    See the module docstring for the rules; :meth:`screwik.Robot.from_urdf` is the same call.
+    See the module docstring for the rules; :meth:`screwik.Robot.from_urdf` builds the robot
+    from what this returns.
 
     Parameters
     ----------
@@ -321,9 +328,12 @@ def robot_from_urdf(
 
     Returns
     -------
-    Robot
-        In metres, named after the URDF's ``<robot name>``, with its source naming the file and
-        the chain and the joint limits read from the file.
+    dict
+        The keys of :meth:`Robot.to_dict <screwik.Robot.to_dict>` without ``format`` and
+        ``version``: ``axes`` (6, 3) and ``points`` (6, 3) in ``base_link``'s frame, ``home``
+        (4, 4), ``joint_limits`` (6, 2) read from the file (``[-inf, inf]`` for a continuous
+        joint), ``name`` the URDF's ``<robot name>`` (None when empty), ``source`` naming the
+        file and the chain, and ``length_unit`` ``"m"``.
 
     Raises
     ------
@@ -362,12 +372,12 @@ def robot_from_urdf(
             i += 1
     moving = [j.name for j in chain if j.kind in _MOVING]
     source = f"{where}: chain {base_link} -> {tip_link}, joints {', '.join(moving)}"
-    return Robot.from_poe(
-        axes,
-        points,
-        T_base_frame,
-        joint_limits=limits,
-        name=robot_name or None,
-        source=source,
-        length_unit="m",
-    )
+    return {
+        "axes": axes,
+        "points": points,
+        "home": T_base_frame,
+        "joint_limits": limits,
+        "name": robot_name or None,
+        "source": source,
+        "length_unit": "m",
+    }

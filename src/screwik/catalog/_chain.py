@@ -4,7 +4,7 @@ Most ROS-Industrial URDFs of industrial arms place every joint frame parallel to
 at zero joints: each joint's ``<origin rpy="0 0 0">`` only translates. Then the point of joint i
 is the sum of the origins up to it, its axis is its ``<axis>`` as written, and the tool frame
 ``tool0`` is the last joint frame times the fixed ``link_6 -> tool0`` rotation. This is exactly
-what :func:`screwik.urdf.robot_from_urdf` computes for such a file; here the numbers live in the
+what :func:`screwik.urdf.read_urdf` computes for such a file; here the numbers live in the
 catalog as data.
 """
 
