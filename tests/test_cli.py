@@ -457,6 +457,31 @@ def test_robots_lists_family_ik_and_reach(capsys: pytest.CaptureFixture[str]) ->
     assert first.split()[:3] == ["abb-irb120", rows["abb-irb120"]["family"], "yes"]
 
 
+def test_robots_answers_ik_from_the_classification_and_builds_no_solver(
+    capsys: pytest.CaptureFixture[str], monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """The ik column is what building each arm's solver says, printed with no solver built."""
+    from screwik import catalog, solvers
+
+    built = {name: solvers.solvable(catalog.load(name)) for name in catalog.names()}
+
+    def no_solver(*args: object, **kwargs: object) -> None:
+        raise AssertionError("screwik robots built a solver")
+
+    monkeypatch.setattr(solvers, "_build", no_solver)
+    monkeypatch.setattr(solvers, "solvable", no_solver)
+    for solver in (solvers.GeneralSolver, *solvers._SOLVERS.values()):
+        monkeypatch.setattr(solver, "__init__", no_solver)
+    code, out, _ = run(capsys, "robots", "--json")
+    assert code == 0
+    assert {e["name"]: e["ik"] for e in json.loads(out)} == built
+    code, text, _ = run(capsys, "robots")
+    assert code == 0
+    rows = [line.split() for line in text.splitlines()[1:] if not line.startswith(" ")]
+    assert {row[0]: row[2] == "yes" for row in rows} == built
+    assert any(row[1] == "general" for row in rows)  # arms of the general solver are listed
+
+
 def test_robot_file_in_millimetres_prints_like_the_catalog_arm(
     capsys: pytest.CaptureFixture[str], tmp_path: Path
 ) -> None:

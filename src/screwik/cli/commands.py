@@ -230,18 +230,34 @@ def cmd_ik(args: argparse.Namespace, out: TextIO) -> int:
 # --------------------------------------------------------------------------------------------
 
 
+def _ik_solves(c: Classification) -> bool:
+    """Whether ``robot.ik`` solves an arm so classified, answered without building its solver.
+
+    :func:`screwik.solvers.solver_for` takes the solver of the arm's family, and passes an arm
+    whose family has none (or whose closed form refuses a degenerate case) to the general 6R
+    solver, which takes every arm but a degenerate one whose solutions form a continuum.
+    Building a solver to ask, as :func:`screwik.solvers.solvable` does, would run the general
+    solver's probing (a second or more) for every arm that needs it.
+    """
+    from ..families import Family
+    from ..solvers import _SOLVERS
+
+    return c.family in _SOLVERS or Family.GENERAL in _SOLVERS
+
+
 def _robot_row(name: str) -> dict[str, Any]:
     """One catalog arm: name, family, whether ``ik`` solves it now, reach in metres, provenance."""
     from .. import catalog
+    from ..families import classify
     from ..robot import METRES_PER_UNIT
-    from ..solvers import solvable
 
     info = catalog.info(name)
     robot = catalog.load(name)
+    classification = classify(robot)
     return {
         "name": name,
-        "family": robot.family.value,
-        "ik": bool(solvable(robot)),
+        "family": classification.family.value,
+        "ik": _ik_solves(classification),
         "reach_m": float(robot.length_scale) * METRES_PER_UNIT[robot.length_unit],
         "verified": bool(info.verified),
         "description": str(info.description),
