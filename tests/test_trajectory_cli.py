@@ -76,6 +76,42 @@ def test_paper_task_outputs_read_back(tmp_path: Path, capsys: pytest.CaptureFixt
     assert len(doc["rates"]["velocity"]) == 55 and doc["rates"]["law"] == "quintic"
 
 
+def test_ik_time_is_the_time_of_the_solve_that_followed_the_path(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str], monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """The printed IK time is follow's own (the solver built before it), and the path's poses
+    are solved in one batched call, not again to time them."""
+    import dataclasses
+
+    import screwik.trajectory
+    from screwik.robot import Robot
+
+    batched: list[int] = []
+    ik = Robot.ik
+
+    def counting_ik(self: Robot, T: np.ndarray, *args: object, **kwargs: object) -> object:
+        if np.ndim(T) == 3:
+            batched.append(len(T))
+        return ik(self, T, *args, **kwargs)
+
+    follow = screwik.trajectory.follow
+
+    def timed_follow(robot: Robot, *args: object, **kwargs: object) -> object:
+        assert "_ik_solver" in robot.__dict__  # built before, so not inside the timed solve
+        result = follow(robot, *args, **kwargs)
+        assert 0.0 < result.ik_seconds < 10.0
+        return dataclasses.replace(result, ik_seconds=0.123456)
+
+    monkeypatch.setattr(Robot, "ik", counting_ik)
+    monkeypatch.setattr(screwik.trajectory, "follow", timed_follow)
+    code, out, err = run(capsys, "trajectory", "--paper", "--out", str(tmp_path))
+    assert code == 0, err
+    assert batched == [55]
+    assert "IK time: 123.456 ms for 55 poses (the path's one batched solve" in out
+    summary = json.loads((tmp_path / "trajectory.json").read_text())["summary"]
+    assert summary["ik_time_ms"] == pytest.approx(123.456, rel=1e-12)
+
+
 def test_waypoint_file_in_metres_and_radians(
     tmp_path: Path, capsys: pytest.CaptureFixture[str]
 ) -> None:

@@ -14,7 +14,6 @@ import argparse
 import csv
 import math
 import sys
-import time
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, TextIO
@@ -48,8 +47,6 @@ FLAG_NAMES = (
 
 #: Paths at least this long show a progress bar (when stderr is a terminal and tqdm installed).
 PROGRESS_MIN_POINTS = 200_000
-
-_IK_TIMING_RUNS = 5
 
 
 @dataclass(frozen=True)
@@ -159,16 +156,6 @@ def _joints_arg(values: list[float] | None, flag: str, units: Units) -> np.ndarr
     return units.to_radians(_exactly(values, 6, flag, f"joint angles in {units.angle}"))
 
 
-def _ik_time(robot: Any, poses: np.ndarray) -> float:
-    """Best of a few runs of the batched IK of all poses, seconds (the kernels warm)."""
-    best = math.inf
-    for _ in range(_IK_TIMING_RUNS):
-        t0 = time.perf_counter()
-        robot.ik(poses)
-        best = min(best, time.perf_counter() - t0)
-    return best
-
-
 def cmd_trajectory(args: argparse.Namespace, out: TextIO) -> int:
     """``screwik trajectory``: solve a path, write CSV and JSON, print a summary."""
     from ..trajectory import CartesianPath, PathShape, Spacing, TimeLaw, follow, joint_rates
@@ -206,6 +193,9 @@ def cmd_trajectory(args: argparse.Namespace, out: TextIO) -> int:
     else:
         samples = path.sample(55 if args.points is None else args.points, spacing=spacing)
     long_path = len(samples) >= PROGRESS_MIN_POINTS and sys.stderr.isatty()
+    # Build the arm's solver first, so that the IK time follow measures (result.ik_seconds) is
+    # the batched solve of the path alone, not the solver's construction.
+    _ = robot.n_solutions
     result = follow(
         robot,
         samples,
@@ -214,7 +204,7 @@ def cmd_trajectory(args: argparse.Namespace, out: TextIO) -> int:
         ignore_limits=args.ignore_limits,
         progress=long_path,
     )
-    ik_seconds = _ik_time(robot, samples.poses) if len(samples) < 10_000 else result.ik_seconds
+    ik_seconds = result.ik_seconds
     rates = None
     if args.time is not None:
         rates = joint_rates(result.q, args.time, TimeLaw(args.time_law))
@@ -432,7 +422,10 @@ def summary_lines(
         )
     else:
         lines.append("events: none")
-    timing = f"IK time: {ik_seconds * 1e3:.3f} ms for {n} poses (best of {_IK_TIMING_RUNS})"
+    timing = (
+        f"IK time: {ik_seconds * 1e3:.3f} ms for {n} poses "
+        "(the path's one batched solve, timed as it ran)"
+    )
     if args is not None and args.paper:
         from ..paper import PAPER_TIMING_PLATFORM, PAPER_TRAJECTORY_IK_TIME_MS
 
