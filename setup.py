@@ -78,7 +78,7 @@ def _integer_constants(source: Path, env: dict[str, object]) -> dict[str, object
 
 #: The families whose C kernel reads a packed parameter vector laid out by the literal tuple
 #: ``_FIELDS`` of ``(name, size)`` in ``screwik/solvers/<family>.py``.
-FIELD_FAMILIES = ("offset_wrist", "ur_type")
+FIELD_FAMILIES = ("offset_wrist", "spherical_wrist", "ur_type")
 
 
 def write_fields_header(family: str) -> None:
@@ -116,6 +116,7 @@ LAYOUTS = (
       "CHAIN_SIZE": "SIZE"}, None),
     ("solvers/general.py", "GENERAL",
      {"N_SOLUTIONS": "N_SOLUTIONS", "MAX_ARRANGEMENTS": "MAX_ARRANGEMENTS"}, "_FIELDS"),
+    ("solvers/three_parallel.py", "THREE_PARALLEL", {"N_SOLUTIONS": "N_SOLUTIONS"}, "_FIELDS"),
     ("solvers/refined.py", "REFINED", {}, "_FIELDS"),
 )  # fmt: skip
 
@@ -199,6 +200,11 @@ setup(
                 "-ffp-contract=off",
                 "-fno-math-errno",
                 "-fno-trapping-math",
+                # no SLP vectorisation: GCC 12 fuses the complex-multiplication shape
+                # (a c − b d, b c + a d) into vfmaddsub in the FMA clones of multiversion.h,
+                # despite -ffp-contract=off, so the AVX2 and AVX-512 clones gave other numbers
+                # than the baseline (and than numba). Loops still vectorise (the angle loop).
+                "-fno-tree-slp-vectorize",
                 "-pthread",
             ],
             extra_link_args=["-pthread"],

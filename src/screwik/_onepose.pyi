@@ -131,3 +131,24 @@ def polish(
     candidates: NDArray[np.float64],
     /,
 ) -> None: ...
+
+# bind_sp56.c: the batched real roots of screwik._poly, sp5 and sp6 of screwik.subproblems
+def real_roots(coefficients: Any, touch: float, roots: Any, count: Any, path: int, /) -> None: ...
+def sp5_many(
+    p0: Any,
+    p1: Any,
+    p2: Any,
+    p3: Any,
+    k1: Any,
+    k2: Any,
+    k3: Any,
+    rtol: float,
+    theta: Any,
+    count: Any,
+    ls: Any,
+    inf: Any,
+    /,
+) -> None: ...
+def sp6_many(
+    h: Any, k: Any, p: Any, d: Any, rtol: float, theta: Any, count: Any, ls: Any, inf: Any, /
+) -> None: ...

@@ -26,5 +26,6 @@ extern PyMethodDef SK_PATH_METHODS[];
 extern PyMethodDef SK_SUBPROBLEM_METHODS[];
 extern PyMethodDef SK_CHAIN_METHODS[];
 extern PyMethodDef SK_REFINED_METHODS[];
+extern PyMethodDef SK_SP56_METHODS[];
 
 #endif
