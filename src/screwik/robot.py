@@ -312,17 +312,7 @@ class Robot:
         Robot
         """
         return cls._from_link_table(
-            _dh_link,
-            a,
-            alpha,
-            d,
-            theta_offset,
-            base=base,
-            tool=tool,
-            joint_limits=joint_limits,
-            name=name,
-            source=source,
-            length_unit=length_unit,
+            _dh_link, a, alpha, d, theta_offset, base, tool, joint_limits, name, source, length_unit
         )
 
     @classmethod
@@ -373,12 +363,12 @@ class Robot:
             alpha,
             d,
             theta_offset,
-            base=base,
-            tool=tool,
-            joint_limits=joint_limits,
-            name=name,
-            source=source,
-            length_unit=length_unit,
+            base,
+            tool,
+            joint_limits,
+            name,
+            source,
+            length_unit,
         )
 
     @classmethod
@@ -389,7 +379,6 @@ class Robot:
         alpha: ArrayLike,
         d: ArrayLike,
         theta_offset: ArrayLike | None,
-        *,
         base: ArrayLike | None,
         tool: ArrayLike | None,
         joint_limits: ArrayLike | None,
