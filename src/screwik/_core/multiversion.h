@@ -27,4 +27,13 @@
 #define SK_MULTIVERSION
 #endif
 
+/* SK_COLD: a function on a rare path (a least-squares search that runs only when a subproblem
+ * has no exact solution) kept out of line, so that flatten does not copy it into every clone of
+ * every kernel: compiled once per file, it cut the build of the core from ~95 s to ~25 s here. */
+#if defined(__GNUC__)
+#define SK_COLD __attribute__((noinline, cold))
+#else
+#define SK_COLD
+#endif
+
 #endif

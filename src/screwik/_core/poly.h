@@ -41,6 +41,7 @@
 #include <math.h>
 #include <stdbool.h>
 
+#include "multiversion.h"
 #include "vec3.h"
 
 #define POLY_EPS DBL_EPSILON
@@ -386,7 +387,7 @@ static inline poly_roots poly_quadratic(const double c[5], double touch)
 }
 
 /* The roots of the polynomial c of degree n (c[n] != 0). */
-static inline poly_roots poly_all_roots(const double c[5], int n, double touch)
+SK_COLD static poly_roots poly_all_roots(const double c[5], int n, double touch)
 {
     if (n == 0) {
         return poly_no_roots();

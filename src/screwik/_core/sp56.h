@@ -30,6 +30,7 @@
 
 #include <float.h>
 
+#include "multiversion.h"
 #include "poly.h"
 #include "subproblems.h"
 #include "tolerances.h"
@@ -415,7 +416,7 @@ static inline vec2 ls_residual(int kind, const double P[21], root2 u, root2 w, v
 }
 
 /* A local minimiser of ‖F(θ1, θ2)‖ (ls_residual) from (u, w), in place; returns ‖F‖ there. */
-static inline double levenberg_marquardt(int kind, const double P[21], root2 *u_io, root2 *w_io)
+SK_COLD static double levenberg_marquardt(int kind, const double P[21], root2 *u_io, root2 *w_io)
 {
     root2 u = *u_io, w = *w_io;
     vec2 ju, jw;
@@ -460,7 +461,7 @@ static inline double levenberg_marquardt(int kind, const double P[21], root2 *u_
 
 /* The global minimiser of ‖F‖ on the torus, in practice: the best of Levenberg–Marquardt runs
  * from the lowest local minima of a grid of SP56_LS_GRID² starts. */
-static inline void least_squares_search(int kind, const double P[21], root2 *best_u,
+SK_COLD static void least_squares_search(int kind, const double P[21], root2 *best_u,
                                         root2 *best_w)
 {
     enum { n = SP56_LS_GRID };
