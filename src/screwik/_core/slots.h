@@ -8,6 +8,8 @@
 #ifndef SCREWIK_SLOTS_H
 #define SCREWIK_SLOTS_H
 
+#include "multiversion.h"
+#include "target.h"
 #include "vec3.h"
 
 enum { FLAG_VALID = 0, FLAG_LEAST_SQUARES = 1, FLAG_SINGULAR = 2, FLAG_UNCONVERGED = 3,
@@ -61,6 +63,32 @@ static inline void close_slots(slots out)
         }
     }
 }
+
+/* A closed-form family's kernel entry (the calling convention of kernels.h, 8 slots: 2 shoulders ×
+ * 2 elbows × 2 wrists) around the family's static solve_pose(P, R_T, p_T, seed, out): the seed
+ * read from q's first row before q is written, the pose checked by read_target with the family's
+ * length scale P[length_scale_field], the pose solved, then the angle pass over every slot (a
+ * missing slot's NaN stays NaN). A macro, not a function taking solve_pose by pointer: the entry
+ * is compiled for several x86-64 levels (SK_MULTIVERSION, multiversion.h) with everything it
+ * calls inlined, which a call through a pointer would defeat. */
+#define SK_CLOSED_FORM_ENTRY(entry, length_scale_field)                                        \
+    SK_MULTIVERSION double entry(const double *P, intptr_t n, const double *T, double *q,      \
+                                 bool *flags)                                                  \
+    {                                                                                          \
+        (void)n;                                                                               \
+        double seed[6], sines[8 * 6];                                                          \
+        for (int j = 0; j < 6; j++) {                                                          \
+            seed[j] = q[j];                                                                    \
+        }                                                                                      \
+        target t = read_target(T, P[length_scale_field]);                                      \
+        if (t.status != TARGET_OK) {                                                           \
+            return -(double)t.status;                                                          \
+        }                                                                                      \
+        slots out = {q, sines, flags, 8};                                                      \
+        solve_pose(P, t.R, t.p, seed, out);                                                    \
+        angles_from_cos_sin(q, sines, 8 * 6);                                                  \
+        return t.deviation;                                                                    \
+    }
 
 /* The root of θ + π. */
 static inline root2 turned(root2 r) { return (root2){-r.c, -r.s}; }

@@ -230,23 +230,5 @@ static void solve_pose(const double *P, mat3 R_T, vec3 p_T, const double seed[6]
     close_slots(out);
 }
 
-/* One pose T (4, 4) in the calling convention of kernels.h: q (8, 6) holds the seed in its first
- * row and receives the angles; returns the input rotation error, or −status. */
-SK_MULTIVERSION double sk_spherical_wrist(const double *P, intptr_t n, const double *T, double *q,
-                                          bool *flags)
-{
-    (void)n;
-    double seed[6];
-    for (int j = 0; j < 6; j++) {
-        seed[j] = q[j];
-    }
-    target t = read_target(T, P[LENGTH_SCALE]);
-    if (t.status != TARGET_OK) {
-        return -(double)t.status;
-    }
-    double sines[N_SOLUTIONS * 6];
-    slots out = {q, sines, flags, N_SOLUTIONS};
-    solve_pose(P, t.R, t.p, seed, out);
-    angles_from_cos_sin(q, sines, N_SOLUTIONS * 6);
-    return t.deviation;
-}
+/* The family's kernel (slots.h), the one entry screwik._onepose calls. */
+SK_CLOSED_FORM_ENTRY(sk_spherical_wrist, LENGTH_SCALE)

@@ -359,34 +359,5 @@ static void solve_pose(const double *P, mat3 R_T, vec3 p_T, const double seed[6]
     close_slots(out);
 }
 
-/* One pose (the calling convention of kernels.h), compiled for several x86-64 levels
- * (multiversion.h). */
-SK_MULTIVERSION double sk_three_parallel(const double *P, intptr_t n, const double *T, double *q,
-                                         bool *flags)
-{
-    (void)n;
-    double seed[6];
-    for (int j = 0; j < 6; j++) {
-        seed[j] = q[j];
-    }
-    target t = read_target(T, P[THREE_PARALLEL_LENGTH_SCALE]);
-    if (t.status != TARGET_OK) {
-        return -(double)t.status;
-    }
-    double sines[N_SOLUTIONS * 6];
-    slots out = {q, sines, flags, N_SOLUTIONS};
-    solve_pose(P, t.R, t.p, seed, out);
-    /* The angles of the written slots, run by run of consecutive ones (a missing slot's NaN
-     * would stay NaN). */
-    for (int s = 0; s < N_SOLUTIONS;) {
-        int end = s;
-        while (end < N_SOLUTIONS && *slot_flag(out, FLAG_VALID, end)) {
-            end++;
-        }
-        if (end > s) {
-            angles_from_cos_sin(q + 6 * s, sines + 6 * s, 6 * (end - s));
-        }
-        s = end + 1;
-    }
-    return t.deviation;
-}
+/* The family's kernel (slots.h), the one entry screwik._onepose calls. */
+SK_CLOSED_FORM_ENTRY(sk_three_parallel, THREE_PARALLEL_LENGTH_SCALE)
