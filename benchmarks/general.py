@@ -234,7 +234,7 @@ def main() -> None:
         solver = GeneralSolver(robot)
         notes.append(
             f"{robot.name}: arrangements {solver.arrangements} (chosen in "
-            f"{time.perf_counter() - t:.2f} s, compiled kernels cached)"
+            f"{time.perf_counter() - t:.2f} s)"
         )
         for k, kind in enumerate(KINDS):
             joints = _joints(kind, args.poses, 2026 + k)
@@ -310,8 +310,8 @@ def main() -> None:
         lines.append(f"| {c[0]} | {c[1]} | {c[2]} | {c[3]:.4f} | {c[4]:.4f} | {c[5]:.4f} |")
     lines += ["", "Notes:", ""] + [f"- {n}" for n in notes]
     lines += [
-        "- batch: all poses in one call, on all cores (a thread pool over the compiled serial "
-        "kernel); one pose: `solver.solve(T)` per call, Python overhead included. ssik: a loop "
+        "- batch: all poses in one call, on all cores (the C core's batch driver, one kernel call "
+        "per pose); one pose: `solver.solve(T)` per call, Python overhead included. ssik: a loop "
         "of one-pose calls; ikdh: the mean of its one-pose calls (run in child processes).",
         "- ssik and ikdh count distinct solutions with angles wrapped to (-π, π]: both return "
         "aliases 2π apart where joint limits exceed ±π (ssik 8.2.0 then reports ~13 per CRX "
