@@ -98,7 +98,8 @@ PAPER_TABLE2_PRINTED: tuple[tuple[str, ...], ...] = (
     ("37.39", "37.39000", "0", "37.39000", "0", "37.39000", "0", "37.39000", "0"),
 )
 
-#: The rows (0-based, θ4 and θ5) of Table 2 whose DH columns are printed swapped (NOTES.md).
+#: The rows (0-based, θ4 and θ5) of Table 2 whose DH columns are printed swapped (the DH column
+#: reads 61.88° for θ4 = 0° and 0° for θ5 = 61.88°).
 PAPER_TABLE2_DH_SWAPPED_ROWS: tuple[int, int] = (3, 4)
 
 #: The methods of Table 2, in its column order, each with its value and error column indices.
@@ -139,7 +140,7 @@ def paper_table2_errors(method: str) -> tuple[float, ...]:
 
 #: Forward-kinematics time per method (ms), "Experiment and verification" and Figure 8: printed as
 #: "0.00096 s, 0.00096 s, 0.00064 s, and 0.00012 s, respectively" without naming the methods in
-#: that sentence; read in the order of Table 2's columns (NIKA-T, G-PK, DQ, DH), as NOTES.md does.
+#: that sentence; read in the order of Table 2's columns (NIKA-T, G-PK, DQ, DH).
 PAPER_FK_TIME_MS: Mapping[str, float] = MappingProxyType(
     {"NIKA-T": 0.96, "G-PK": 0.96, "DQ": 0.64, "DH": 0.12}
 )

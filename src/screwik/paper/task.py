@@ -24,7 +24,8 @@ _MM_PER_M = 1000.0
 def paper_waypoints(metres: bool = True) -> FloatArray:
     """The six poses of Table 3 as (6, 4, 4) transforms, in metres (the catalog's unit) or mm.
 
-    ``R = Rz(Rz) · Ry(Ry) · Rx(Rx)`` of the table's fixed-axis angles (NOTES.md).
+    ``R = Rz(Rz) · Ry(Ry) · Rx(Rx)`` of the table's fixed-axis angles (checked by computation: pose
+    3 of Table 3 is the pose of eq. (23) in this convention, to its printed digits).
     """
     table = np.asarray(PAPER_TABLE3, dtype=np.float64)
     position = table[:, :3] / (_MM_PER_M if metres else 1.0)

@@ -29,7 +29,7 @@ of the general 6R. Per pose:
    three or more, a root on the circle none of whose candidates converged — the next
    arrangement of the arm's list is solved too; where every arrangement doubts (or nothing was
    found), two slightly moved targets are solved and their candidates polished on the target
-   itself (the rescue of issue 7).
+   itself (the rescue: poses where every arrangement is degenerate, as at many symmetric poses).
 
 Slots: K = 16. Solutions fill slots 0, 1, ... ; the rest are NaN and invalid. Slots carry no
 branch identity from one pose to the next (a general 6R has no global branch labels); use
