@@ -1,4 +1,12 @@
-"""Every numerical tolerance of screwik, in one place.
+"""Every tolerance that decides what a user is told, in one place.
+
+What is here decides an answer: whether an input is accepted, a solution exact or least squares,
+a configuration singular, a pose reached, two solutions the same. The C kernels read the same
+numbers (setup.py writes them into ``src/screwik/_core/tolerances.h``). The numerical switches
+inside one algorithm — iteration limits, step sizes, the clustering and refit thresholds of the
+general solver's roots (``_core/general.c``), the Newton stall rule (``_core/chain.h``) — sit
+beside the algorithm they steer, each with its reason, and decide how an answer is found, not
+what it is reported to be.
 
 Lengths are never compared against absolute numbers: a length tolerance is a *relative*
 tolerance multiplied by a characteristic length of the problem (for a robot,
