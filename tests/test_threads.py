@@ -15,6 +15,8 @@ import subprocess
 import sys
 import textwrap
 
+import pytest
+
 SCRIPT = textwrap.dedent(
     """
     import threading
@@ -71,3 +73,33 @@ def test_concurrent_calls_from_four_threads() -> None:
     )
     assert proc.returncode == 0, (proc.returncode, proc.stdout[-2000:], proc.stderr[-2000:])
     assert "failures: []" in proc.stdout
+
+
+def test_thread_count_is_set_in_one_place(monkeypatch) -> None:
+    """screwik.set_num_threads and SCREWIK_NUM_THREADS size every compiled batch; the results do
+    not depend on the count (each pose is solved by the same kernel)."""
+    import numpy as np
+
+    import screwik
+    from screwik import catalog
+
+    robot = catalog.load("gsk-rb20")
+    q = np.random.default_rng(5).uniform(-np.pi, np.pi, (2000, 6))
+    T = robot.fk(q)
+    default = robot.ik(T).q
+    try:
+        screwik.set_num_threads(1)
+        assert screwik.num_threads() == 1
+        np.testing.assert_array_equal(robot.ik(T).q, default)
+        np.testing.assert_array_equal(robot.fk(q), T)
+        screwik.set_num_threads(None)
+        monkeypatch.setenv("SCREWIK_NUM_THREADS", "3")
+        assert screwik.num_threads() == 3
+        np.testing.assert_array_equal(robot.ik(T).q, default)
+        monkeypatch.setenv("SCREWIK_NUM_THREADS", "many")
+        with pytest.raises(ValueError, match="SCREWIK_NUM_THREADS"):
+            robot.ik(T)
+        with pytest.raises(ValueError, match="whole number"):
+            screwik.set_num_threads(0)
+    finally:
+        screwik.set_num_threads(None)

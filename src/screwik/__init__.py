@@ -14,6 +14,7 @@ computed at import time.
 from __future__ import annotations
 
 from . import catalog, lie, poses, subproblems, tolerances
+from ._parallel import num_threads, set_num_threads
 from .families import Family, classify
 from .robot import Robot
 from .solutions import IKSolutions
@@ -28,7 +29,9 @@ __all__ = [
     "catalog",
     "classify",
     "lie",
+    "num_threads",
     "poses",
+    "set_num_threads",
     "subproblems",
     "tolerances",
 ]
