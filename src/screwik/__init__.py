@@ -19,6 +19,8 @@ from .families import Family, classify
 from .robot import Robot
 from .solutions import IKSolutions
 
+#: The one version source: pyproject.toml reads this literal at build time (setuptools
+#: ``attr:``, without importing the package), and ``screwik --version`` prints it.
 __version__ = "0.1.0"
 
 __all__ = [
