@@ -208,11 +208,12 @@ def test_help_exits_0(capsys: pytest.CaptureFixture[str]) -> None:
 def test_robots_lists_the_catalog(capsys: pytest.CaptureFixture[str]) -> None:
     from screwik import catalog
 
-    code, out, _ = run(capsys, "robots")
+    code, out, _ = run(capsys, "robots", "--long")
     assert code == 0
+    text = " ".join(out.split())  # --long wraps the texts to the terminal's width
     for name in catalog.names():
         assert name in out
-        assert str(catalog.info(name).source) in out
+        assert " ".join(str(catalog.info(name).source).split()) in text
     code, out, _ = run(capsys, "robots", "--json")
     assert code == 0
     assert [e["name"] for e in json.loads(out)] == list(catalog.names())
@@ -543,7 +544,8 @@ def test_unknown_robot_names_catalog_and_files(
 ) -> None:
     code, _, err = run(capsys, "fk", "--robot", spec, "--deg", *PAPER_JOINTS)
     assert code == 2
-    assert why in err and "catalog name (abb-irb120" in err and ".json or .urdf" in err
+    assert why in err and "`screwik robots` lists them" in err and ".json or .urdf" in err
+    assert "yaskawa-hc10" not in err  # the nearest names at most, not the whole catalog
     assert len(err.strip().splitlines()) == 1
 
 
@@ -552,3 +554,197 @@ def test_malformed_robot_file_exits_2(capsys: pytest.CaptureFixture[str], tmp_pa
     file.write_text("{oops")
     code, _, err = run(capsys, "fk", "--robot", str(file), "--deg", *PAPER_JOINTS)
     assert code == 2 and "not valid JSON" in err and str(file) in err
+
+
+# ------------------------------------------------------------------- the front door (issue 20)
+
+
+ZEROS_DEG = ["0", "0", "0", "0", "0", "0"]
+
+
+def project_root() -> Path:
+    """The directory holding pyproject.toml, above this test file."""
+    return next(p for p in Path(__file__).resolve().parents if (p / "pyproject.toml").is_file())
+
+
+def test_version_has_one_source(capsys: pytest.CaptureFixture[str]) -> None:
+    """``screwik --version`` prints ``screwik.__version__``, which the installed metadata, the
+    citation file and pyproject (dynamic, not a second literal) all agree with."""
+    import importlib.metadata
+
+    import screwik
+
+    code, out, _ = run(capsys, "--version")
+    assert code == 0 and out.strip() == f"screwik {screwik.__version__}"
+    assert importlib.metadata.version("screwik") == screwik.__version__
+    root = project_root()
+    pyproject = (root / "pyproject.toml").read_text()
+    project = pyproject.split("[project]", 1)[1].split("\n[", 1)[0]  # tomllib is Python 3.11+
+    assert re.search(r'^dynamic = \["version"\]$', project, flags=re.MULTILINE), project
+    assert not re.search(r"^version\s*=", project, flags=re.MULTILINE), project
+    assert 'version = { attr = "screwik.__version__" }' in pyproject
+    cff = (root / "CITATION.cff").read_text()
+    assert re.search(rf"^version: {re.escape(screwik.__version__)}$", cff, flags=re.MULTILINE)
+    assert "doi: 10.1177/1729881420925645" in cff and "license: MIT" in cff
+    assert (root / "LICENSE").read_text().startswith("MIT License")
+    assert f"## [{screwik.__version__}]" in (root / "CHANGELOG.md").read_text()
+
+
+def table_rows(out: str) -> dict[int, str]:
+    """The rows of the printed solution table: slot number -> the rest of the line."""
+    rows = {}
+    for line in out.splitlines():
+        match = re.match(r"^\s+(\d+)\s+(-?\d|—)", line)
+        if match:
+            rows[int(match.group(1))] = line
+    return rows
+
+
+def test_ik_nearest_deg_names_the_solution_it_picks(capsys: pytest.CaptureFixture[str]) -> None:
+    """``--nearest-deg`` a little off the paper's joints picks the paper's solution, says its
+    number, marks its row, and gives the same in JSON."""
+    near = [repr(float(s) + 3.0) for s in PAPER_JOINTS]
+    argv = ["ik", "--from-joints-deg", *PAPER_JOINTS, "--nearest-deg", *near]
+    code, out, err = run(capsys, *argv, "--json")
+    assert code == 0, err
+    data = json.loads(out)
+    chosen = data["nearest"]
+    assert chosen["within_limits"] is False and chosen["exact"] is True
+    assert chosen["branch"] == data["given_matches_branch"]
+    np.testing.assert_allclose(chosen["joints_deg"], [float(s) for s in PAPER_JOINTS], atol=1e-9)
+    np.testing.assert_array_equal(chosen["reference_deg"], [float(s) for s in near])
+    code, out, err = run(capsys, *argv)
+    assert code == 0, err
+    assert f"nearest to --nearest-deg: solution {chosen['branch']}" in out
+    assert "<- given joints, nearest" in table_rows(out)[chosen["branch"]]
+
+
+def test_ik_nearest_within_limits_picks_inside_the_limits(
+    capsys: pytest.CaptureFixture[str],
+) -> None:
+    """UR5 (every joint ±360°) with θ6 = 400° asked for: without limits the pick keeps 400°;
+    ``--within-limits`` picks inside ±360°, exactly the library's choice, and says so."""
+    from screwik import catalog
+
+    robot = catalog.load("ur5")
+    q = [10.0, -80.0, 70.0, 20.0, 30.0, 400.0]
+    args = [repr(v) for v in q]
+    argv = ["ik", "--robot", "ur5", "--from-joints-deg", *args, "--nearest-deg", *args, "--json"]
+    _, out, _ = run(capsys, *argv)
+    free = json.loads(out)["nearest"]
+    assert free["joints_deg"][5] == pytest.approx(400.0, abs=1e-9)
+    code, out, err = run(capsys, *argv, "--within-limits")
+    assert code == 0, err
+    data = json.loads(out)
+    chosen = data["nearest"]
+    assert chosen["within_limits"] is True and chosen["exact"] is True
+    joints = np.array(chosen["joints_deg"])
+    limits = np.rad2deg(robot.joint_limits)
+    assert np.all(joints >= limits[:, 0]) and np.all(joints <= limits[:, 1])
+    T = robot.fk(np.deg2rad(q))
+    expected, slot = robot.ik(T, within_limits=True).nearest(np.deg2rad(q))
+    np.testing.assert_allclose(joints, np.rad2deg(expected), rtol=0, atol=1e-12)
+    solutions = robot.ik(T, within_limits=True)
+    assert chosen["branch"] == int(slot) // solutions.n_representatives + 1
+    row = data["solutions"][chosen["branch"] - 1]
+    np.testing.assert_allclose(wrapped(np.array(row["joints_deg"]) - joints), 0.0, atol=1e-9)
+    code, out, _ = run(capsys, *argv[:-1], "--within-limits")
+    assert f"nearest to --nearest-deg inside the joint limits: solution {chosen['branch']}" in out
+
+
+def test_ik_least_squares_rows_read_closest_out_of_reach(
+    capsys: pytest.CaptureFixture[str],
+) -> None:
+    """A pose 3 m away (out of the GSK-RB20's reach): the answered rows are least squares; the
+    table calls them "closest, out of reach", never "valid", and so does the nearest pick."""
+    argv = ["ik", "--pose", "3", "0", "0.5", "0", "0", "0", "--nearest-deg", *ZEROS_DEG]
+    code, out, _ = run(capsys, *argv, "--json")
+    assert code == 1
+    data = json.loads(out)
+    least_squares = {s["branch"] for s in data["solutions"] if s["least_squares"]}
+    assert least_squares and not any(s["exact"] for s in data["solutions"])
+    code, out, _ = run(capsys, *argv)
+    assert code == 1
+    rows = table_rows(out)
+    assert len(rows) == 8
+    for branch, line in rows.items():
+        flags = line.split("  ")[-1] if "<-" not in line else line.split("  ")[-2]
+        assert ("closest, out of reach" in flags) is (branch in least_squares), line
+        assert "valid" not in flags, line
+    assert "summary: 0 of 8 slots valid" in out
+    assert "(closest, out of reach)" in out.split("nearest to --nearest-deg")[1]
+
+
+def test_robots_is_a_short_table_with_details_on_request(
+    capsys: pytest.CaptureFixture[str], monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """``screwik robots`` prints one line per arm within 80 columns; ``--long`` adds the
+    description and source, ``screwik robots NAME`` one arm in full (limits, notes)."""
+    from screwik import catalog
+
+    monkeypatch.setenv("COLUMNS", "80")
+    code, out, _ = run(capsys, "robots")
+    assert code == 0
+    lines = out.splitlines()
+    assert len(lines) == 1 + len(catalog.names())
+    assert max(len(line) for line in lines) <= 80
+    assert [line.split()[0] for line in lines[1:]] == list(catalog.names())
+    code, long_out, _ = run(capsys, "robots", "--long")
+    assert code == 0 and len(long_out.splitlines()) > 3 * len(catalog.names())
+    for line in long_out.splitlines():  # wrapped, but a word is never cut
+        assert len(line) <= 80 or " " not in line.strip(), line
+    code, out, _ = run(capsys, "robots", "ur5")
+    assert code == 0 and out.splitlines()[0] == "ur5"
+    text = " ".join(out.split())
+    assert "family: ur-type (axes 2 ∥ 3 ∥ 4" in text
+    assert "joint limits (deg): θ1 -360..360," in text
+    assert " ".join(catalog.info("ur5").notes.split()) in text
+    code, out, _ = run(capsys, "robots", "ur5", "--json")
+    data = json.loads(out)
+    assert data["name"] == "ur5" and data["joint_limits_deg"][5] == [-360.0, 360.0]
+    assert data["notes"] == catalog.info("ur5").notes
+
+
+def test_help_states_the_units_of_every_number(capsys: pytest.CaptureFixture[str]) -> None:
+    """Every option that takes numbers says their unit in its help (or that it is a count), and
+    ``ik --help`` says that a position is in metres unless --mm, whatever the robot's unit."""
+    import argparse
+
+    from screwik.cli import _common, build_parser
+
+    units = ("deg", "rad", "metre", "mm", "millimetre", "second", "count", "number of")
+    parser = build_parser()
+    subparsers = next(a for a in parser._actions if isinstance(a, argparse._SubParsersAction))
+    for command, sub in subparsers.choices.items():
+        for action in sub._actions:
+            if action.type in (float, int, _common._finite_float):
+                assert any(u in (action.help or "") for u in units), (command, action.dest)
+    code, out, _ = run(capsys, "ik", "--help")
+    assert code == 0
+    text = " ".join(out.split())
+    assert "position in metres, or millimetres with --mm" in text
+    assert "robot unit" not in text
+    code, out, _ = run(capsys, "trajectory", "--help")
+    text = " ".join(out.split())
+    assert "6 start joints, in degrees (radians with --rad)" in text
+    assert "6 joints to start near, in degrees (radians with --rad)" in text
+
+
+def test_ik_pose_of_a_millimetre_robot_file_reads_metres_without_mm(
+    capsys: pytest.CaptureFixture[str], tmp_path: Path
+) -> None:
+    """As ``ik --help`` says: a robot file in millimetres takes ``--pose`` in metres without
+    --mm, so the catalog arm and its millimetre file give the same solutions."""
+    from screwik import catalog
+
+    file = tmp_path / "gsk_mm.json"
+    catalog.load("gsk-rb20").in_unit("mm").save(file)
+    pose = ["1.028154", "-0.082182", "0.937221", "37.39", "88.7", "-4.57"]
+    _, from_catalog, _ = run(capsys, "ik", "--pose", *pose, "--json")
+    code, from_file, err = run(capsys, "ik", "--robot", str(file), "--pose", *pose, "--json")
+    assert code == 0, err
+    a, b = json.loads(from_catalog), json.loads(from_file)
+    assert a["units"] == b["units"] == {"length": "m", "angle": "deg"}
+    assert a["summary"]["exact"] == b["summary"]["exact"] == 8
+    for sa, sb in zip(a["solutions"], b["solutions"], strict=True):
+        np.testing.assert_allclose(sb["joints_deg"], sa["joints_deg"], rtol=0, atol=1e-9)

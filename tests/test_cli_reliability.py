@@ -217,3 +217,67 @@ def test_huge_numbers_in_a_robot_file_are_a_one_line_error(tmp_path: Path) -> No
     code, _, err = run(["fk", "--robot", str(path), "--deg", *ZEROS])
     assert code == 2 and "points" in err, err
     assert np.isfinite(float(data["points"][1][0]))
+
+
+# ------------------------------------------------------------ names and choices (issue 20)
+
+
+@pytest.mark.parametrize(
+    ("spec", "suggested"),
+    [("UR5", "ur5"), ("ur-5", "ur5"), ("Puma-560", "puma560"), ("GSK_RB20", "gsk-rb20")],
+)
+@pytest.mark.parametrize("command", ["fk", "robots"])
+def test_unknown_robot_suggests_the_nearest_names(spec: str, suggested: str, command: str) -> None:
+    """A name that differs from a catalog name by case or punctuation is answered with that name
+    alone, in one line, not with the whole catalog."""
+    argv = ["fk", "--robot", spec, "--deg", *ZEROS] if command == "fk" else ["robots", spec]
+    code, out, err = run(argv)
+    assert_clean(code, err)
+    assert code == 2 and out == ""
+    assert f"unknown robot {spec!r}" in err and f"did you mean {suggested}?" in err, err
+    assert "`screwik robots` lists" in err
+    import re
+
+    words = set(re.findall(r"[0-9a-z-]+", err))
+    others = [name for name in catalog.names() if name != suggested and name in words]
+    assert not others, err
+
+
+def test_unknown_robot_suggestions_are_few_and_near() -> None:
+    """A prefix suggests the arms it starts (at most three); a name near none suggests none."""
+    _, _, err = run(["fk", "--robot", "kuka", "--deg", *ZEROS])
+    named = [w.strip("?,") for w in err.split("did you mean ")[1].split("?")[0].split(" or ")]
+    assert 1 <= len(named) <= 3 and all(name.startswith("kuka-") for name in named), err
+    assert set(named) <= set(catalog.names())
+    code, _, err = run(["fk", "--robot", "zzzz", "--deg", *ZEROS])
+    assert_clean(code, err)
+    assert code == 2 and "did you mean" not in err
+
+
+@pytest.mark.parametrize(
+    ("argv", "needle"),
+    [
+        (["ik", "--from-joints-deg", *ZEROS, "--within-limits"], "give both"),
+        (["ik", "--from-joints-deg", *ZEROS, "--nearest-deg", "0", "0"], "--nearest-deg takes 6"),
+        (["ik", "--from-joints-deg", *ZEROS, "--nearest-deg", *ZEROS[:5], "nan"], "not a finite"),
+    ],
+)
+def test_nearest_deg_bad_input_is_one_line(argv: list[str], needle: str) -> None:
+    code, out, err = run(argv)
+    assert_clean(code, err)
+    assert code == 2 and out == "" and needle in err, err
+
+
+def test_within_limits_of_a_robot_without_limits_is_one_line(tmp_path: Path) -> None:
+    """A robot file without joint limits cannot choose inside them: status 2, not a silent
+    choice among all solutions."""
+    data = catalog.load("gsk-rb20").to_dict()
+    data["joint_limits"] = None
+    path = tmp_path / "no_limits.json"
+    path.write_text(json.dumps(data))
+    argv = ["ik", "--robot", str(path), "--from-joints-deg", *ZEROS, "--nearest-deg", *ZEROS]
+    code, out, err = run([*argv, "--within-limits"])
+    assert_clean(code, err)
+    assert code == 2 and "has no joint limits" in err, err
+    code, out, err = run(argv)
+    assert code == 0 and "nearest to --nearest-deg: solution" in out, err

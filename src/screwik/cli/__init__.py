@@ -6,8 +6,10 @@ Subcommands
     The pose that six joint angles reach: the 4x4 matrix, the position and the fixed-axis xyz angles
     of the paper's Table 3 (R = Rz(rz) · Ry(ry) · Rx(rx)).
 ``ik``
-    All eight joint solutions of a pose, with their flags (valid, least squares, singular) and the
-    forward-kinematics error of each.
+    All joint solutions of a pose, each with what it is (valid; closest, out of reach, for a
+    least-squares answer; singular) and its forward-kinematics error; ``--nearest-deg`` also
+    picks the solution nearest given joints (``--within-limits``: inside the joint limits) and
+    says which it is.
 ``paper``
     The numerical example of Liao et al. (GSK-RB20, eq. (23), Figure 7, eqs. (25)-(26)) and its
     comparison of methods (Table 2, Figure 8, measured on this machine against the baselines of
@@ -15,8 +17,9 @@ Subcommands
     ``--plot DIR`` (Figure 8 as a PNG, with matplotlib), ``--samples N``. Only this command (and
     ``trajectory --paper``) imports :mod:`screwik.paper`, when it runs.
 ``robots``
-    The catalog: name, kinematic family, whether ``ik`` solves the arm today, reach in metres,
-    description and source.
+    The catalog as a short table: name, kinematic family, whether ``ik`` solves the arm today,
+    reach in metres; ``--long`` adds description and source, ``robots NAME`` shows one arm in
+    full.
 ``trajectory``
     A Cartesian path through waypoints (the paper's Table 3, or a CSV/JSON file) solved point by
     point with branch continuity; CSV and JSON outputs, optional pictures
@@ -79,7 +82,11 @@ def build_parser() -> argparse.ArgumentParser:
         )
 
     def unit_args(p: argparse.ArgumentParser) -> None:
-        p.add_argument("--mm", action="store_true", help="lengths in millimetres (default: metres)")
+        p.add_argument(
+            "--mm",
+            action="store_true",
+            help="lengths in millimetres (default: metres; a robot file's unit is converted)",
+        )
         p.add_argument("--json", action="store_true", help="machine-readable output")
 
     fk = sub.add_parser("fk", help="pose reached by six joint angles")
@@ -105,8 +112,9 @@ def build_parser() -> argparse.ArgumentParser:
         nargs="+",
         type=_finite_float,
         metavar="V",
-        help="X Y Z RX RY RZ: position (robot unit, or mm with --mm) and fixed-axis xyz "
-        "angles in degrees, R = Rz(RZ) Ry(RY) Rx(RX) (the paper's Table 3)",
+        help="X Y Z RX RY RZ: position in metres, or millimetres with --mm (whatever the "
+        "robot file's unit: it is converted), and fixed-axis xyz angles in degrees, "
+        "R = Rz(RZ) Ry(RY) Rx(RX) (the paper's Table 3)",
     )
     target.add_argument(
         "--from-joints-deg",
@@ -130,6 +138,20 @@ def build_parser() -> argparse.ArgumentParser:
         help="6 joint angles (degrees) that choose the free joint at a singularity; "
         "default: the given joints with --from-joints-*, else zeros",
     )
+    ik.add_argument(
+        "--nearest-deg",
+        nargs="+",
+        type=_finite_float,
+        metavar="θ",
+        help="6 joint angles (degrees): also pick the solution nearest them (the paper's "
+        "eq. (27), exact solutions first) and say which it is",
+    )
+    ik.add_argument(
+        "--within-limits",
+        action="store_true",
+        help="with --nearest-deg: pick only among joint angles inside the robot's joint limits "
+        "(every angle +- 360 deg that fits)",
+    )
     unit_args(ik)
     ik.set_defaults(func=cmd_ik)
 
@@ -150,12 +172,20 @@ def build_parser() -> argparse.ArgumentParser:
         type=int,
         default=DEFAULT_TIMING_SAMPLES,
         metavar="N",
-        help="timing samples per method for Figure 8 (default %(default)s)",
+        help="timing samples (a count) per method for Figure 8 (default %(default)s)",
     )
     paper.set_defaults(func=cmd_paper)
 
     robots = sub.add_parser(
-        "robots", help="list the catalog: family, whether ik solves it, reach, source"
+        "robots",
+        help="list the catalog: family, whether ik solves it, reach",
+        description="The catalog as a short table: name, kinematic family, whether `ik` solves "
+        "the arm, reach in metres. --long adds each arm's description and source; "
+        "`screwik robots NAME` shows one arm in full (joint limits in degrees, notes).",
+    )
+    robots.add_argument("name", nargs="?", metavar="NAME", help="one catalog arm, in full")
+    robots.add_argument(
+        "--long", action="store_true", help="also each arm's description and source"
     )
     robots.add_argument("--json", action="store_true", help="machine-readable output")
     robots.set_defaults(func=cmd_robots)

@@ -8,9 +8,11 @@ and writing strict JSON.
 from __future__ import annotations
 
 import argparse
+import difflib
 import json
 import math
 import os
+import re
 from collections.abc import Sequence
 from dataclasses import dataclass
 from typing import Any, NoReturn, TextIO
@@ -94,14 +96,49 @@ def _length_unit(millimetres: bool, robot_unit: str = "m") -> LengthUnit:
     return LengthUnit("m", metres_per_robot_unit, 6)
 
 
+#: Most catalog names an unknown ``--robot`` is answered with.
+MAX_SUGGESTIONS = 3
+
+
+def _name_key(name: str) -> str:
+    """A name as it is compared for suggestions: lower case, letters and digits only
+    (``"UR-5"`` and ``"ur5"`` are the same key)."""
+    return re.sub(r"[^0-9a-z]", "", name.lower())
+
+
+def _suggest(spec: str, names: Sequence[str]) -> list[str]:
+    """The catalog names nearest ``spec``, at most :data:`MAX_SUGGESTIONS`.
+
+    A name equal to ``spec`` but for case and punctuation is the one answer (``UR5`` → ``ur5``);
+    else the names that start with it (``kuka`` → the KUKA arms), then the closest by
+    :func:`difflib.get_close_matches`, all compared by :func:`_name_key`.
+    """
+    key = _name_key(spec)
+    keys = {name: _name_key(name) for name in names}
+    same = [name for name, k in keys.items() if k == key]
+    if same or not key:
+        return same
+    starting = [name for name, k in keys.items() if k.startswith(key)]
+    close = difflib.get_close_matches(key, list(keys.values()), n=MAX_SUGGESTIONS, cutoff=0.6)
+    close_names = [name for k in close for name, kn in keys.items() if kn == k]
+    return list(dict.fromkeys([*starting, *close_names]))[:MAX_SUGGESTIONS]
+
+
+def _did_you_mean(spec: str, names: Sequence[str]) -> str:
+    """``"did you mean a or b? "`` with the names :func:`_suggest` finds, or ``""``."""
+    suggestions = _suggest(spec, names)
+    return f"did you mean {' or '.join(suggestions)}? " if suggestions else ""
+
+
 def _load_robot(spec: str) -> Any:
     """A catalog robot by name, or a robot file (``.json`` or ``.urdf``) by path.
 
     Raises
     ------
     CommandLineError
-        If ``spec`` is neither a catalog name nor an existing file; the message lists the
-        catalog names and the file suffixes. A file that exists but cannot be read raises the
+        If ``spec`` is neither a catalog name nor an existing file; the one-line message
+        suggests the nearest catalog names (:func:`_suggest`), points to ``screwik robots``
+        and names the file suffixes. A file that exists but cannot be read raises the
         ``ValueError`` of :meth:`Robot.load`, which names the file and the problem.
     """
     from .. import catalog
@@ -114,10 +151,12 @@ def _load_robot(spec: str) -> Any:
     if os.path.isfile(spec):
         return Robot.load(spec)
     suffixes = " or ".join(READERS)
-    why = "no such file" if os.path.splitext(spec)[1] in READERS else "not a catalog name"
+    is_file = os.path.splitext(spec)[1] in READERS
+    why = "no such file" if is_file else "not a catalog name"
+    near = "" if is_file else _did_you_mean(spec, known)
     raise CommandLineError(
-        f"unknown robot {spec!r} ({why}): --robot takes a catalog name ({', '.join(known)}) "
-        f"or the path of a robot file ({suffixes})"
+        f"unknown robot {spec!r} ({why}): {near}--robot takes a catalog name "
+        f"(`screwik robots` lists them) or the path of a robot file ({suffixes})"
     )
 
 

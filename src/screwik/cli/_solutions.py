@@ -24,7 +24,7 @@ class SolutionRow:
     q : ndarray (6,) or None
         Joint angles in radians; ``None`` where the branch does not exist (NaN in the solver).
     valid, least_squares, singular, exact : bool
-        The solver's flags (``exact = valid & ~least_squares``).
+        The solver's flags (``exact``: valid, not least squares, not unconverged).
     position_error : float
         ``|p(fk(q)) - p(T)|`` in the printed unit (NaN when ``q`` is None).
     rotation_error : float
@@ -42,17 +42,23 @@ class SolutionRow:
 
     @property
     def flags(self) -> str:
-        """Space-separated flag names, e.g. ``"valid singular"``; ``"none"`` if no flag is set."""
-        names = [
-            name
-            for name, on in (
-                ("valid", self.valid),
-                ("least-squares", self.least_squares),
-                ("singular", self.singular),
-            )
-            if on
-        ]
-        return " ".join(names) if names else "none"
+        """What the row is, in words, e.g. ``"valid, singular"``; ``"none"`` if no flag is set.
+
+        Only an exact row is called ``valid``: a least-squares row (the solver's ``valid`` and
+        ``least_squares``) does not reach the pose and reads ``"closest, out of reach"``; a valid
+        row that is neither exact nor least squares was refined without converging and reads
+        ``"unconverged"``.
+        """
+        if self.exact:
+            state = "valid"
+        elif self.valid and self.least_squares:
+            state = "closest, out of reach"
+        elif self.valid:
+            state = "unconverged"
+        else:
+            state = ""
+        names = [name for name in (state, "singular" if self.singular else "") if name]
+        return ", ".join(names) if names else "none"
 
 
 def solution_rows(
@@ -183,7 +189,14 @@ def summarize(rows: Sequence[SolutionRow], robot: Any, unit: LengthUnit) -> Summ
 _BRANCH_SLOTS = 8
 
 
-def _solution_table(rows: Sequence[SolutionRow], unit: LengthUnit, match: int | None) -> list[str]:
+def _solution_table(
+    rows: Sequence[SolutionRow], unit: LengthUnit, match: int | None, nearest: int | None = None
+) -> list[str]:
+    """The solution table: one line per slot (empty slots beyond the eighth left out).
+
+    ``match`` (the row equal to the given joints) and ``nearest`` (the row ``--nearest-deg``
+    picked) are marked with an arrow.
+    """
     width = len(str(len(rows)))
     header = (
         f"  {'#':>{width}}  "
@@ -193,7 +206,12 @@ def _solution_table(rows: Sequence[SolutionRow], unit: LengthUnit, match: int | 
     lines = [header]
     hidden = 0
     for row in rows:
-        tag = "  <- given joints" if match is not None and row.branch == match else ""
+        tags = [
+            name
+            for name, branch in (("given joints", match), ("nearest", nearest))
+            if branch is not None and row.branch == branch
+        ]
+        tag = f"  <- {', '.join(tags)}" if tags else ""
         if row.q is None and row.branch >= _BRANCH_SLOTS:
             hidden += 1
             continue
@@ -211,14 +229,15 @@ def _solution_table(rows: Sequence[SolutionRow], unit: LengthUnit, match: int | 
 
 def _summary_lines(summary: Summary, unit: LengthUnit) -> list[str]:
     counts = (
-        f"summary: {summary.valid} of {summary.branches} slots valid, {summary.exact} exact, "
-        f"{summary.least_squares} least-squares, {summary.singular} singular"
+        f"summary: {summary.exact} of {summary.branches} slots valid (exact), "
+        f"{summary.least_squares} closest (out of reach, least squares), "
+        f"{summary.singular} singular"
     )
     if summary.exact == 0:
         return [
             counts,
-            "no exact solution: the pose is out of reach; the least-squares rows are the "
-            "closest configurations of their branches",
+            "no exact solution: the pose is out of reach; the rows marked closest are the "
+            "closest configurations of their branches (least squares)",
         ]
     verdict = "reproduced" if summary.reproduced else "NOT reproduced"
     return [

@@ -4,7 +4,10 @@ from __future__ import annotations
 
 import argparse
 import math
+import shutil
 import sys
+import textwrap
+from dataclasses import dataclass
 from pathlib import Path
 from typing import TYPE_CHECKING, Any, TextIO
 
@@ -14,6 +17,7 @@ from ._common import (
     DEFAULT_TIMING_SAMPLES,
     CommandLineError,
     LengthUnit,
+    _did_you_mean,
     _dump_json,
     _exactly,
     _fmt_row,
@@ -153,6 +157,84 @@ def _how_solved(c: Classification) -> str:
     return f"calibrated: ideal model in closed form{where}, refined (deviation {c.deviation:.1e})"
 
 
+@dataclass(frozen=True)
+class NearestChoice:
+    """The solution that ``ik --nearest-deg`` picks.
+
+    Attributes
+    ----------
+    reference_deg : ndarray (6,)
+        The given joints, degrees, as typed.
+    within_limits : bool
+        Whether only angles inside the robot's joint limits were eligible.
+    branch : int or None
+        Row of the solution table (0-based) the choice comes from; None if no solution is valid
+        (inside the limits, with ``within_limits``).
+    q : ndarray (6,) or None
+        The chosen joints, radians, not wrapped: each angle the representative θ + 2πn nearest
+        the reference (inside the limits, with ``within_limits``).
+    exact : bool
+        Whether the choice reaches the pose (else it is the closest configuration, out of reach).
+    """
+
+    reference_deg: np.ndarray
+    within_limits: bool
+    branch: int | None
+    q: np.ndarray | None
+    exact: bool
+
+
+def _nearest_choice(
+    args: argparse.Namespace, robot: Any, T: np.ndarray, seed: np.ndarray | None
+) -> NearestChoice | None:
+    """The solution nearest ``--nearest-deg`` by :meth:`IKSolutions.nearest` (None without it).
+
+    With ``--within-limits`` the solutions are :meth:`IKSolutions.within_limits` of the robot's
+    joint limits, whose slot ``k·M + m`` is representative m of table row k.
+    """
+    if args.nearest_deg is None:
+        if args.within_limits:
+            raise CommandLineError("--within-limits chooses with --nearest-deg; give both")
+        return None
+    reference_deg = _exactly(args.nearest_deg, 6, "--nearest-deg", "joint angles in degrees")
+    if args.within_limits and robot.joint_limits is None:
+        raise CommandLineError(f"--within-limits: robot {robot.name!r} has no joint limits")
+    sols = robot.ik(T, seed=seed, within_limits=args.within_limits)
+    q, slot = sols.nearest(np.deg2rad(reference_deg))
+    index = int(slot)
+    if index < 0:
+        return NearestChoice(reference_deg, args.within_limits, None, None, False)
+    exact = bool(np.asarray(sols.exact)[index])
+    per_branch = sols.n_representatives if args.within_limits else 1
+    return NearestChoice(
+        reference_deg, args.within_limits, index // per_branch, np.asarray(q, dtype=float), exact
+    )
+
+
+def _nearest_lines(choice: NearestChoice) -> list[str]:
+    """The text lines that say which solution ``--nearest-deg`` picked."""
+    where = " inside the joint limits" if choice.within_limits else ""
+    if choice.branch is None or choice.q is None:
+        return [f"nearest to --nearest-deg: no solution{where}"]
+    reach = "" if choice.exact else " (closest, out of reach)"
+    return [
+        f"nearest to --nearest-deg{where}: solution {choice.branch + 1}{reach}",
+        f"  joints (deg): {_fmt_row(np.rad2deg(choice.q), 0, 5)}",
+    ]
+
+
+def _nearest_json(choice: NearestChoice | None) -> dict[str, Any] | None:
+    if choice is None:
+        return None
+    return {
+        "reference_deg": _json_list(choice.reference_deg),
+        "within_limits": choice.within_limits,
+        "branch": None if choice.branch is None else choice.branch + 1,
+        "joints_deg": None if choice.q is None else _json_list(np.rad2deg(choice.q)),
+        "exact": choice.exact,
+    }
+
+
 def cmd_ik(args: argparse.Namespace, out: TextIO) -> int:
     """``screwik ik``: print all solutions of a pose; exit 1 if none is exact."""
     robot = _load_robot(args.robot)
@@ -165,6 +247,7 @@ def cmd_ik(args: argparse.Namespace, out: TextIO) -> int:
     rows = solution_rows(robot, T, unit, seed)
     summary = summarize(rows, robot, unit)
     match, distance = (None, math.inf) if q_given is None else match_given(rows, q_given)
+    nearest = _nearest_choice(args, robot, T, seed)
     T_unit = _pose_in_unit(T, unit)
     from ..families import classify
 
@@ -190,6 +273,7 @@ def cmd_ik(args: argparse.Namespace, out: TextIO) -> int:
                 "given_matches_branch": None if match is None else match + 1,
                 "solutions": [_row_json(r) for r in rows],
                 "summary": _summary_json(summary),
+                "nearest": _nearest_json(nearest),
                 "hint": hint,
             },
             out,
@@ -205,13 +289,17 @@ def cmd_ik(args: argparse.Namespace, out: TextIO) -> int:
     for line in _position_angle_lines(T_unit, unit):
         print(line, file=out)
     print(file=out)
-    for line in _solution_table(rows, unit, match):
+    chosen = None if nearest is None else nearest.branch
+    for line in _solution_table(rows, unit, match, chosen):
         print(line, file=out)
     print(file=out)
     for line in _summary_lines(summary, unit):
         print(line, file=out)
     if hint is not None:
         print(hint, file=out)
+    if nearest is not None:
+        for line in _nearest_lines(nearest):
+            print(line, file=out)
     if q_given is not None:
         if match is not None:
             print(f"the given joints are solution {match + 1}", file=out)
@@ -265,22 +353,98 @@ def _robot_row(name: str) -> dict[str, Any]:
     }
 
 
+def _robot_details(name: str) -> dict[str, Any]:
+    """Everything ``screwik robots NAME`` prints: :func:`_robot_row`, the classification's
+    conditions, the length unit, the joint limits in degrees (None where unbounded or absent)
+    and the catalog's notes."""
+    from .. import catalog
+    from ..families import classify
+
+    robot = catalog.load(name)
+    limits = robot.joint_limits
+    return {
+        **_robot_row(name),
+        "conditions": str(classify(robot).summary),
+        "length_unit": robot.length_unit,
+        "joint_limits_deg": None if limits is None else _json_list(np.rad2deg(limits)),
+        "notes": str(catalog.info(name).notes),
+    }
+
+
+def _wrap(label: str, text: str, width: int) -> list[str]:
+    """``label: text`` wrapped to ``width`` columns, continuation lines indented by 4."""
+    return textwrap.wrap(
+        f"{label}: {text}" if label else text,
+        width=width,
+        initial_indent="    ",
+        subsequent_indent="        " if label else "    ",
+        break_on_hyphens=False,
+        break_long_words=False,
+    )
+
+
+def _print_robot(details: dict[str, Any], width: int, out: TextIO) -> None:
+    """One arm in full, for ``screwik robots NAME``."""
+    ik = "yes" if details["ik"] else "no"
+    verified = "yes" if details["verified"] else "no (not checked against a second source)"
+    print(details["name"], file=out)
+    lines = _wrap("", details["description"], width)
+    lines += _wrap("family", f"{details['family']} ({details['conditions']})", width)
+    lines += [f"    ik: {ik}", f"    reach: {details['reach_m']:.3f} m"]
+    lines += [f"    length unit: {details['length_unit']}"]
+    limits = details["joint_limits_deg"]
+    if limits is None:
+        lines.append("    joint limits: none")
+    else:
+        ranges = [
+            f"θ{j + 1} {'-inf' if lo is None else f'{lo:g}'}..{'inf' if hi is None else f'{hi:g}'}"
+            for j, (lo, hi) in enumerate(limits)
+        ]
+        lines += _wrap("joint limits (deg)", ", ".join(ranges), width)
+    lines.append(f"    verified: {verified}")
+    lines += _wrap("source", details["source"], width)
+    if details["notes"]:
+        lines += _wrap("notes", details["notes"], width)
+    for line in lines:
+        print(line, file=out)
+
+
 def cmd_robots(args: argparse.Namespace, out: TextIO) -> int:
-    """``screwik robots``: the catalog, with family, IK support, reach and sources."""
+    """``screwik robots``: the catalog as a short table (name, family, IK support, reach);
+    ``--long`` adds each arm's description and source, ``screwik robots NAME`` shows one arm
+    in full. Long texts are wrapped to the terminal's width."""
     from .. import catalog
 
+    width = shutil.get_terminal_size().columns
+    name = getattr(args, "name", None)
+    if name is not None:
+        if name not in catalog.names():
+            near = _did_you_mean(name, catalog.names())
+            raise CommandLineError(
+                f"unknown robot {name!r}: {near}`screwik robots` lists the catalog"
+            )
+        details = _robot_details(name)
+        if args.json:
+            _dump_json(details, out)
+        else:
+            _print_robot(details, width, out)
+        return 0
     entries = [_robot_row(name) for name in catalog.names()]
     if args.json:
         _dump_json(entries, out)
         return 0
-    width = max(len(e["name"]) for e in entries)
-    print(f"{'name':<{width}}  {'family':<15}  ik   reach (m)", file=out)
+    name_width = max(len(e["name"]) for e in entries)
+    print(f"{'name':<{name_width}}  {'family':<15}  ik   reach (m)", file=out)
     for e in entries:
         flag = "" if e["verified"] else "  [not verified]"
         ik = "yes" if e["ik"] else "no "
-        print(f"{e['name']:<{width}}  {e['family']:<15}  {ik}  {e['reach_m']:9.3f}{flag}", file=out)
-        print(f"    {e['description']}", file=out)
-        print(f"    source: {e['source']}", file=out)
+        print(
+            f"{e['name']:<{name_width}}  {e['family']:<15}  {ik}  {e['reach_m']:9.3f}{flag}",
+            file=out,
+        )
+        if getattr(args, "long", False):
+            for line in [*_wrap("", e["description"], width), *_wrap("source", e["source"], width)]:
+                print(line, file=out)
     return 0
 
 

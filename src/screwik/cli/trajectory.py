@@ -86,27 +86,61 @@ def add_parser(sub: Any) -> None:
             "status 1 if a point is not solved exactly inside the limits or the branch changes."
         ),
     )
-    p.add_argument("--robot", default=DEFAULT_ROBOT, help="catalog name (default %(default)s)")
+    p.add_argument(
+        "--robot",
+        default=DEFAULT_ROBOT,
+        help="catalog name (see `screwik robots`) or robot file, .json or .urdf "
+        "(default %(default)s)",
+    )
     source = p.add_mutually_exclusive_group(required=True)
     source.add_argument("--paper", action="store_true", help="the paper's task (Table 3)")
-    source.add_argument("--waypoints", metavar="FILE", help="CSV or JSON rows of x y z rx ry rz")
+    source.add_argument(
+        "--waypoints",
+        metavar="FILE",
+        help="CSV or JSON rows of x y z rx ry rz (units: --mm or --m, --deg or --rad)",
+    )
     length = p.add_mutually_exclusive_group()
-    length.add_argument("--mm", action="store_true", help="lengths in millimetres")
+    length.add_argument(
+        "--mm",
+        action="store_true",
+        help="lengths (waypoints, --step, outputs) in millimetres (the default)",
+    )
     length.add_argument("--m", action="store_true", help="lengths in metres")
     angle = p.add_mutually_exclusive_group()
-    angle.add_argument("--deg", action="store_true", help="angles in degrees")
+    angle.add_argument(
+        "--deg",
+        action="store_true",
+        help="angles (waypoints, --start, --seed, outputs) in degrees (the default)",
+    )
     angle.add_argument("--rad", action="store_true", help="angles in radians")
     count = p.add_mutually_exclusive_group()
-    count.add_argument("--points", type=int, help="number of path points (default 55)")
-    count.add_argument("--step", type=float, help="largest arc length between points")
+    count.add_argument("--points", type=int, metavar="N", help="number of path points (default 55)")
+    count.add_argument(
+        "--step",
+        type=float,
+        metavar="LENGTH",
+        help="largest arc length between points, in mm (in metres with --m)",
+    )
     p.add_argument("--shape", choices=["cubic", "linear", "bezier"], default="cubic")
     p.add_argument("--spacing", choices=["parameter", "arc-length"], default="parameter")
-    p.add_argument("--start", nargs="+", type=_finite_float, metavar="θ", help="6 start joints")
     p.add_argument(
-        "--seed", nargs="+", type=_finite_float, metavar="θ", help="6 joints to start near"
+        "--start",
+        nargs="+",
+        type=_finite_float,
+        metavar="θ",
+        help="6 start joints, in degrees (radians with --rad)",
+    )
+    p.add_argument(
+        "--seed",
+        nargs="+",
+        type=_finite_float,
+        metavar="θ",
+        help="6 joints to start near, in degrees (radians with --rad)",
     )
     p.add_argument("--ignore-limits", action="store_true", help="follow without joint limits")
-    p.add_argument("--time", type=float, metavar="SECONDS", help="total time: joint rates")
+    p.add_argument(
+        "--time", type=float, metavar="SECONDS", help="total time in seconds: also joint rates"
+    )
     p.add_argument("--time-law", choices=["linear", "cubic", "quintic"], default="quintic")
     p.add_argument("--out", required=True, metavar="DIR", help="directory for the outputs")
     p.add_argument("--plot", action="store_true", help="also write joints.png and path.png")
