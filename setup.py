@@ -20,6 +20,23 @@ from pathlib import Path
 
 import numpy
 from setuptools import Extension, setup
+from setuptools.command.build_ext import build_ext
+
+
+class BuildCore(build_ext):
+    """build_ext that says what a failed compile means: no usable C compiler."""
+
+    def run(self) -> None:
+        try:
+            super().run()
+        except Exception as exc:  # CompileError, or the compiler missing (OSError, ...)
+            raise SystemExit(
+                "screwik: its C core (src/screwik/_core) could not be compiled. Building screwik "
+                "from source needs a C11 compiler (gcc or clang; on Debian or Ubuntu: "
+                "apt-get install gcc python3-dev), or install a prebuilt wheel. The compiler "
+                f"said: {exc}"
+            ) from exc
+
 
 HERE = Path(__file__).parent
 CORE = HERE / "src" / "screwik" / "_core"
@@ -182,6 +199,7 @@ for family in FIELD_FAMILIES:
     write_fields_header(family)
 
 setup(
+    cmdclass={"build_ext": BuildCore},
     ext_modules=[
         Extension(
             "screwik._onepose",
@@ -209,5 +227,5 @@ setup(
             ],
             extra_link_args=["-pthread"],
         )
-    ]
+    ],
 )
