@@ -125,7 +125,7 @@ static inline void pose_residual(const double *C, mat3 R_target, vec3 p_target, 
                                  double *pos_err, double *rot_err)
 {
     vec3 dp = v3_sub(p_target, p);
-    *pos_err = v3_norm(dp) / C[CHAIN_SCALE];
+    *pos_err = v3_norm(dp) / chain_scale(C);
     *rot_err = v3_norm(rotation_error(R_target, R));
 }
 
@@ -205,7 +205,7 @@ static inline void newton(const double *C, mat3 R_target, vec3 p_target, double 
                           int max_iter, int patience, double J[6][6], double *pos_err,
                           double *rot_err)
 {
-    double L = C[CHAIN_SCALE];
+    double L = chain_scale(C);
     double e[6], dq[6];
     mat3 R;
     vec3 p;

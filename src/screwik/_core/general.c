@@ -241,7 +241,7 @@ static double pivot_ratio(const double *C, const double theta[6])
     mat3 R;
     vec3 p;
     fk_and_jacobian(C, theta, J, &R, &p);
-    double L = C[CHAIN_SIZE - 1];
+    double L = chain_scale(C);
     for (int c = 0; c < 6; c++) {
         for (int r = 0; r < 3; r++) {
             J[r][c] /= L;
@@ -751,7 +751,7 @@ static void nudged(mat3 R_T, vec3 p_T, double L, int which, mat3 *R2, vec3 *p2)
 static double residual(const double *C, mat3 R_T, vec3 p_T, const double theta[6],
                        double J[6][6], double r[6])
 {
-    double L = C[CHAIN_SIZE - 1];
+    double L = chain_scale(C);
     mat3 R;
     vec3 p;
     fk_and_jacobian(C, theta, J, &R, &p);
@@ -913,7 +913,7 @@ static int least_squares(const double *P, mat3 R_T, vec3 p_T, general_out out)
         else {
             mat3 R2;
             vec3 p2;
-            nudged(R_T, p_T, C[CHAIN_SIZE - 1], attempt - 1, &R2, &p2);
+            nudged(R_T, p_T, chain_scale(C), attempt - 1, &R2, &p2);
             loop_of(P, R2, p2, G);
         }
         for (int k = 0; k < (int)P[GENERAL_N_ARR]; k++) {
@@ -989,7 +989,7 @@ static int solve_pose(const double *P, mat3 R_T, vec3 p_T, general_out out)
         for (int which = 0; which < 2; which++) {
             mat3 R2;
             vec3 p2;
-            nudged(R_T, p_T, P[GENERAL_CHAIN + CHAIN_SIZE - 1], which, &R2, &p2);
+            nudged(R_T, p_T, chain_scale(P + GENERAL_CHAIN), which, &R2, &p2);
             solve_target(P, R_T, p_T, R2, p2, NUDGE_CIRCLE, out, &count);
         }
     }
@@ -1005,24 +1005,24 @@ double sk_general(const double *P, intptr_t n, const double *T, double *q, bool 
 {
     (void)n;
     general_out out = {q, flags};
-    target t = read_target(T, P[GENERAL_CHAIN + CHAIN_SIZE - 1]);
+    target t = read_target(T, chain_scale(P + GENERAL_CHAIN));
     if (t.status != TARGET_OK) {
         clear_general(out);
         return -(double)t.status;
     }
     solve_pose(P, t.R, t.p, out);
-    return t.deviation;
+    return t.rotation_error;
 }
 
 /* Whether arrangement 0 of P alone finds the pose T doubtful (degenerate at T, crowded or shaky
  * roots, a root none of whose candidates converged), as 1.0 or 0.0 — what general.py's
  * rank_arrangements counts over its probe poses. The kernels.h convention (≥ 0: the batch
- * driver stores it as the pose's deviation); q and flags receive arrangement 0's solutions. */
+ * driver stores it as the pose's rotation error); q and flags receive arrangement 0's solutions. */
 double sk_general_doubtful(const double *P, intptr_t n, const double *T, double *q, bool *flags)
 {
     (void)n;
     general_out out = {q, flags};
-    target t = read_target(T, P[GENERAL_CHAIN + CHAIN_SIZE - 1]);
+    target t = read_target(T, chain_scale(P + GENERAL_CHAIN));
     clear_general(out);
     if (t.status != TARGET_OK) {
         return -(double)t.status;

@@ -311,5 +311,5 @@ SK_MULTIVERSION double sk_offset_wrist(const double *P, intptr_t n, const double
     slots out = {q, sines, flags, N_SOLUTIONS};
     solve_pose(P, t.R, t.p, seed, out);
     angles_from_cos_sin(q, sines, N_SOLUTIONS * 6);
-    return t.deviation;
+    return t.rotation_error;
 }

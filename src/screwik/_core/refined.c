@@ -107,7 +107,7 @@ null_direction(const double *C, const double *q, double out[6])
     mat3 R;
     vec3 p;
     fk_and_jacobian(C, q, J, &R, &p);
-    double L = C[CHAIN_SCALE];
+    double L = chain_scale(C);
     for (int r = 0; r < 3; r++) {
         for (int c = 0; c < 6; c++) {
             J[r][c] /= L;
@@ -158,7 +158,7 @@ static void
 refine_pose(const refine_settings *s, const double *T, double *q, int K, flag_rows fl,
             bool *met)
 {
-    target t = read_target(T, s->C[CHAIN_SCALE]);
+    target t = read_target(T, chain_scale(s->C));
     if (t.status != TARGET_OK) {
         return;
     }
@@ -535,7 +535,7 @@ polish(PyObject *self, PyObject *const *args, Py_ssize_t nargs)
     for (npy_intp c = 0; c < count; c++) {
         npy_intp m = (npy_intp)poses[c];
         int k = (int)slot[c];
-        target t = read_target(T + 16 * m, s.C[CHAIN_SCALE]);
+        target t = read_target(T + 16 * m, chain_scale(s.C));
         if (t.status != TARGET_OK) {
             continue;
         }

@@ -24,7 +24,7 @@ typedef struct {
     int status;
     mat3 R;           /* the nearest rotation to T's rotation block */
     vec3 p;           /* T's translation */
-    double deviation; /* the largest entrywise change made to the rotation block */
+    double rotation_error; /* the largest entrywise change made to the rotation block */
 } target;
 
 static inline double target_gram_error(mat3 X)
@@ -42,7 +42,7 @@ static inline double target_gram_error(mat3 X)
 }
 
 /* Check the pose T (4, 4), C-contiguous (row stride 4), and read it. When status is not
- * TARGET_OK, R, p and deviation are meaningless. */
+ * TARGET_OK, R, p and rotation_error are meaningless. */
 static inline target read_target(const double *T, double length_scale)
 {
     target t = {TARGET_OK, {{{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}}, {0, 0, 0}, 0.0};
@@ -79,14 +79,14 @@ static inline target read_target(const double *T, double length_scale)
         err = target_gram_error(X);
     }
     const double *x = &X.r[0].x, *r = &R_in.r[0].x;
-    double deviation = 0.0;
+    double rotation_error = 0.0;
     for (int i = 0; i < 9; i++) {
         double d = fabs(x[i] - r[i]);
-        deviation = d > deviation ? d : deviation;
+        rotation_error = d > rotation_error ? d : rotation_error;
     }
     t.R = X;
     t.p = p;
-    t.deviation = deviation;
+    t.rotation_error = rotation_error;
     return t;
 }
 

@@ -388,5 +388,5 @@ SK_MULTIVERSION double sk_three_parallel(const double *P, intptr_t n, const doub
         }
         s = end + 1;
     }
-    return t.deviation;
+    return t.rotation_error;
 }

@@ -183,5 +183,5 @@ SK_MULTIVERSION double sk_ur_type(const double *P, intptr_t n, const double *T, 
     slots out = {q, sines, flags, N_SOLUTIONS};
     solve_pose(P, t.R, t.p, seed, out);
     angles_from_cos_sin(q, sines, N_SOLUTIONS * 6);
-    return t.deviation;
+    return t.rotation_error;
 }
