@@ -248,7 +248,7 @@ def check_refined_round_trip(robot: Any, family: Any, rng: np.random.Generator, 
 
     c = classify(robot)
     assert c.family is family and not c.exact
-    assert c.deviation <= NEAR_FAMILY_RTOL
+    assert c.family_distance <= NEAR_FAMILY_RTOL
     q = rng.uniform(-math.pi, math.pi, (n, 6))
     T = robot.fk(q)
     sols = robot.ik(T)

@@ -50,7 +50,7 @@ def test_catalog_arms_are_exactly_in_their_family(name: str, family: Family) -> 
     robot = catalog.load(name)
     c = classify(robot)
     assert c.family is family and not c.reversed
-    assert c.exact and c.deviation <= GEOMETRY_RTOL
+    assert c.exact and c.family_distance <= GEOMETRY_RTOL
     assert robot.family is family
     assert family.value in c.describe()
 
@@ -111,7 +111,7 @@ def test_a_tilted_axis_3_leaves_the_offset_wrist_family(tilt: float) -> None:
     near = [m for m in family_matches(robot) if m.family is Family.OFFSET_WRIST]
     if tilt < NEAR_FAMILY_RTOL:
         assert len(near) == 1 and not near[0].exact and not near[0].reversed
-        assert near[0].deviation == pytest.approx(math.sin(tilt), rel=1e-9)
+        assert near[0].family_distance == pytest.approx(math.sin(tilt), rel=1e-9)
     else:
         assert near == []
     assert family_matches(robot)[-1].family is Family.GENERAL
@@ -251,7 +251,7 @@ def test_calibrated_one_pose_equals_its_batch(monkeypatch: pytest.MonkeyPatch) -
         monkeypatch.setattr(RefinedSolver, name, counted)
     for m in range(T.shape[0]):
         one = robot.ik(T[m], seeds[m])
-        np.testing.assert_array_equal(one._flags, batch._flags[:, m])
+        np.testing.assert_array_equal(one.flags, batch.flags[:, m])
         np.testing.assert_array_equal(one.q, batch.q[m])
         assert one.input_rotation_error == batch.input_rotation_error[m]
     assert calls["_compensate"] > 0 and 0 < calls["_fall_back"] < T.shape[0], calls
@@ -274,10 +274,20 @@ def test_large_calibrated_batch_is_solved_in_parts(monkeypatch: pytest.MonkeyPat
     monkeypatch.setattr(refined, "CHUNK_POSES", 7)
     parts = robot.ik(T, seeds)
     assert parts.q.shape == whole.q.shape == (3, 10, 16, 6)
-    np.testing.assert_array_equal(parts._flags, whole._flags)
+    np.testing.assert_array_equal(parts.flags, whole.flags)
     np.testing.assert_allclose(parts.q, whole.q, rtol=0, atol=0, equal_nan=True)
     np.testing.assert_array_equal(parts.input_rotation_error, whole.input_rotation_error)
     bad = T.copy()
     bad[2, 4, 0, 0] = 7.0  # not a rotation
     with pytest.raises(ValueError, match=r"^T at index \(2, 4\) "):
         robot.ik(bad)
+
+
+def test_deviation_is_the_former_name_of_family_distance() -> None:
+    """``Classification.deviation`` (the README's name until the rename) still answers, with a
+    DeprecationWarning, the same number as ``family_distance``."""
+    robot = calibrated(catalog.load("gsk-rb20"), 1e-5, 1e-5, np.random.default_rng(5))
+    c = classify(robot)
+    assert c.family_distance > 0.0
+    with pytest.warns(DeprecationWarning, match="family_distance"):
+        assert c.deviation == c.family_distance

@@ -181,7 +181,7 @@ def test_batch_equals_single_calls() -> None:
     assert batch.q.shape == (3, 1, 200, 16, 6)
     for index in np.ndindex(3, 1, 200):
         one = solver.solve(T[index])
-        np.testing.assert_array_equal(batch._flags[(slice(None), *index)], one._flags)
+        np.testing.assert_array_equal(batch.flags[(slice(None), *index)], one.flags)
         np.testing.assert_array_equal(batch.q[index], one.q)
         assert batch.input_rotation_error[index] == one.input_rotation_error
     assert batch.singular.any() and batch.least_squares.any()

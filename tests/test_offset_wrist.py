@@ -729,13 +729,13 @@ def test_every_input_layout_is_solved_by_the_one_c_kernel() -> None:
         for s in (seed, np.repeat(seed, 2)[::2]):
             one = robot.ik(pose, seed=s)
             np.testing.assert_array_equal(one.q, reference.q[0])
-            np.testing.assert_array_equal(one._flags, reference._flags[:, 0])
+            np.testing.assert_array_equal(one.flags, reference.flags[:, 0])
     strided_seeds = np.repeat(seeds, 2, axis=1)[:, ::2]
     for poses in (batch, np.asfortranarray(batch), np.swapaxes(batch, -1, -2).swapaxes(-1, -2)):
         for s in (seeds, strided_seeds, seed):
             got = robot.ik(poses, seed=s)
             np.testing.assert_array_equal(got.q, reference.q)
-            np.testing.assert_array_equal(got._flags, reference._flags)
+            np.testing.assert_array_equal(got.flags, reference.flags)
     assert not np.array_equal(robot.ik(T).q, reference.q[0], equal_nan=True)  # the seed is read
 
 
@@ -773,6 +773,6 @@ def test_parallel_and_serial_batches_agree() -> None:
     big = robot.ik(T)
     small = robot.ik(T[:40])
     np.testing.assert_array_equal(big.q[:40], small.q)
-    np.testing.assert_array_equal(big._flags[:, :40], small._flags)
+    np.testing.assert_array_equal(big.flags[:, :40], small.flags)
     for i in (0, 17, PARALLEL_MIN + 2):
         np.testing.assert_array_equal(robot.ik(T[i]).q, big.q[i])

@@ -21,7 +21,8 @@ import sys
 import numpy as np
 import pytest
 
-from screwik import catalog
+from screwik import IKSolutions, catalog
+from screwik._target import STATUS_MESSAGES
 from screwik.solvers import _base
 
 ARMS = ("gsk-rb20", "ur5")
@@ -51,7 +52,7 @@ def _python_face(name: str):
 def _same(a, b) -> bool:
     return (
         np.array_equal(a.q, b.q, equal_nan=True)
-        and np.array_equal(a._flags, b._flags)
+        and np.array_equal(a.flags, b.flags)
         and np.array_equal(a.input_rotation_error, b.input_rotation_error)
     )
 
@@ -80,7 +81,7 @@ def test_c_call_equals_python_face_and_batch(name: str) -> None:
         batch = robot.ik(T[None], None if seed is None else seed[None])
         assert _same(c_call, face), (T, seed)
         assert np.array_equal(c_call.q, batch.q[0], equal_nan=True)
-        assert np.array_equal(c_call._flags, batch._flags[:, 0])
+        assert np.array_equal(c_call.flags, batch.flags[:, 0])
         assert c_call.input_rotation_error == batch.input_rotation_error[0]
         checked += 1
     assert checked == len(cases)
@@ -92,7 +93,7 @@ def test_c_call_equals_python_face_and_batch(name: str) -> None:
     for i, (T, seed) in enumerate(cases * repeats):
         one = robot.ik(T, seed)
         assert np.array_equal(one.q, many.q[i], equal_nan=True)
-        assert np.array_equal(one._flags, many._flags[:, i])
+        assert np.array_equal(one.flags, many.flags[:, i])
     # The cases reach what they are meant to: singular, least-squares and rounded poses.
     results = [robot.ik(T, seed) for T, seed in cases]
     assert any(r.singular.any() for r in results)
@@ -112,7 +113,7 @@ def test_c_call_equals_batch_other_solvers(name: str) -> None:
         one = robot.ik(T, seed)
         batch = robot.ik(T[None], None if seed is None else seed[None])
         assert np.array_equal(one.q, batch.q[0], equal_nan=True)
-        assert np.array_equal(one._flags, batch._flags[:, 0])
+        assert np.array_equal(one.flags, batch.flags[:, 0])
 
 
 def _other_inputs(T: np.ndarray) -> dict[str, object]:
@@ -143,7 +144,7 @@ def test_every_other_pose_input(kind: str) -> None:
         other.setflags(write=False)  # type: ignore[union-attr]
     got, want = robot.ik(other), robot.ik(np.asarray(other, dtype=np.float64))
     assert np.array_equal(got.q, want.q, equal_nan=True)
-    assert np.array_equal(got._flags, want._flags)
+    assert np.array_equal(got.flags, want.flags)
     assert got.q.shape == (8, 6) and got.valid.shape == (8,)
 
 
@@ -164,7 +165,7 @@ def test_every_seed_form(seed: object) -> None:
     plain = np.ascontiguousarray(np.asarray(seed, dtype=np.float64).reshape(6))
     got, want = robot.ik(T, seed), robot.ik(T, plain)
     assert np.array_equal(got.q, want.q, equal_nan=True)
-    assert np.array_equal(got._flags, want._flags)
+    assert np.array_equal(got.flags, want.flags)
     assert got.singular.any()
     assert not np.array_equal(got.q, robot.ik(T).q, equal_nan=True)  # the seed was read
 
@@ -257,19 +258,21 @@ def test_no_reference_leaked_or_lost() -> None:
     robot = catalog.load("ur5")
     T = robot.fk(np.full(6, 0.4))
     result = robot.ik(T)
-    # A result built as the Python side builds one (a new instance, fresh arrays).
-    face = object.__new__(type(result))
-    face.q = np.empty((8, 6))
-    face._flags = np.empty((result._flags.shape), dtype=np.bool_)
-    face._deviation = float(np.float64(result._deviation))
+    # A result built by the one constructor from Python (a new instance, fresh arrays). The
+    # rotation error's float is read from its slot: the C call's references are under test.
+    face = IKSolutions._from_kernel(
+        np.empty((8, 6)),
+        np.empty(result.flags.shape, dtype=np.bool_),
+        float(np.float64(result._rotation_error)),
+    )
     # The same counts as the result the Python face builds: held by the result alone.
     assert sys.getrefcount(result.q) == sys.getrefcount(face.q)
-    assert sys.getrefcount(result._flags) == sys.getrefcount(face._flags)
+    assert sys.getrefcount(result.flags) == sys.getrefcount(face.flags)
     assert sys.getrefcount(result) == sys.getrefcount(face)
-    assert sys.getrefcount(result._deviation) == sys.getrefcount(face._deviation)
+    assert sys.getrefcount(result._rotation_error) == sys.getrefcount(face._rotation_error)
     bad = T.copy()
     bad[0, 0] = np.nan
-    message = _base.STATUS_MESSAGES[1]
+    message = STATUS_MESSAGES[1]
     before = sys.getrefcount(message)
     for _ in range(1000):
         with pytest.raises(ValueError):

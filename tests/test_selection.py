@@ -59,7 +59,7 @@ def test_puma_nearest_inside_limits_matches_brute_force_on_random_references() -
     chosen, index = sols.nearest(ref)  # batched: one reference per pose
     assert chosen.shape == (40, 6) and index.shape == (40,)
     for m in range(40):
-        one = IKSolutions._from_flags(sols.q[m], sols._flags[:, m])
+        one = IKSolutions._from_kernel(sols.q[m], sols.flags[:, m], 0.0)
         cost, _ = brute_force_nearest(one, ref[m])
         if index[m] < 0:
             assert not np.any(one.valid)

@@ -379,13 +379,13 @@ def test_every_input_layout_is_solved_by_the_one_c_kernel() -> None:
             for s in (seed, np.repeat(seed, 2)[::2]):
                 one = solver.solve(pose, s)
                 np.testing.assert_array_equal(one.q, reference.q[0])
-                np.testing.assert_array_equal(one._flags, reference._flags[:, 0])
+                np.testing.assert_array_equal(one.flags, reference.flags[:, 0])
         strided_seeds = np.repeat(seeds, 2, axis=1)[:, ::2]
         for poses in (batch, np.asfortranarray(batch)):
             for s in (seeds, strided_seeds, seed):
                 got = solver.solve(poses, s)
                 np.testing.assert_array_equal(got.q, reference.q)
-                np.testing.assert_array_equal(got._flags, reference._flags)
+                np.testing.assert_array_equal(got.flags, reference.flags)
         seed_read[name] = not np.array_equal(solver.solve(T).q, reference.q[0], equal_nan=True)
     # A random wrist's axes 4 and 6 do not align at θ5 = 0: there the pose has no free angle.
     assert all(read for name, read in seed_read.items() if GEOMETRIES[name][1] != "random"), (

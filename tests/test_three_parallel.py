@@ -318,14 +318,14 @@ def test_every_input_layout_is_solved_by_the_one_c_kernel() -> None:
             for s in (seed, np.repeat(seed, 2)[::2]):
                 one = solver.solve(pose, s)
                 np.testing.assert_array_equal(one.q, reference.q[i])
-                np.testing.assert_array_equal(one._flags, reference._flags[:, i])
+                np.testing.assert_array_equal(one.flags, reference.flags[:, i])
                 assert one.input_rotation_error == reference.input_rotation_error[i]
     strided_seeds = np.repeat(seeds, 2, axis=1)[:, ::2]
     for poses in (np.asfortranarray(batch), np.repeat(batch, 2, axis=0)[::2]):
         for s in (seeds, strided_seeds):
             got = solver.solve(poses, s)
             np.testing.assert_array_equal(got.q, reference.q)
-            np.testing.assert_array_equal(got._flags, reference._flags)
+            np.testing.assert_array_equal(got.flags, reference.flags)
     # θ6 free at θ5 = 0: the seed is read.
     assert not np.array_equal(solver.solve(batch[0]).q, reference.q[0], equal_nan=True)
 

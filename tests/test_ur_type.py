@@ -440,7 +440,7 @@ def test_ur5_from_urdf_solves_the_same_poses() -> None:
     assert_exact_reproduce(cat, a, T)
     assert_exact_reproduce(urdf, b, T_baselink_base @ T)
     assert recovered(cat, q, a).all()
-    np.testing.assert_array_equal(a._flags, b._flags)
+    np.testing.assert_array_equal(a.flags, b.flags)
     gap = np.abs(wrap(a.q - b.q)).max(axis=-1)[a.valid]
     assert gap.max() <= 1e-5 and np.median(gap) <= 1e-8, (gap.max(), np.median(gap))
 
@@ -499,7 +499,7 @@ def test_batch_equals_single_calls(shape: tuple[int, ...], seeded: str) -> None:
         seed = seeds if seeds is None or seeds.ndim == 1 else seeds[idx]
         single = robot.ik(T[idx], seed)
         np.testing.assert_allclose(single.q, sol.q[idx], rtol=0, atol=1e-13)
-        np.testing.assert_array_equal(single._flags, sol._flags[(slice(None), *idx)])
+        np.testing.assert_array_equal(single.flags, sol.flags[(slice(None), *idx)])
     if seeded == "per-pose-seed":  # each singular pose took its own seed's θ6 (or θ6 + π)
         flat_q, flat_seed = sol.q.reshape(n, 8, 6), seeds.reshape(n, 6)
         for m in range(0, n, 2):

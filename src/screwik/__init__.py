@@ -14,6 +14,7 @@ computed at import time.
 from __future__ import annotations
 
 from . import catalog, lie, poses, subproblems, tolerances
+from ._target import PoseError
 from .families import Family, classify
 from .robot import Robot
 from .solutions import IKSolutions
@@ -23,6 +24,7 @@ __version__ = "0.1.0"
 __all__ = [
     "Family",
     "IKSolutions",
+    "PoseError",
     "Robot",
     "__version__",
     "catalog",

@@ -8,7 +8,7 @@
  * the result object built attribute by attribute). `solve(address, params, T, K, seed)` crosses it
  * once: it checks T, allocates q (K, 6) and the flags (N_FLAGS, K), writes the seed into q's first
  * row, calls the family's kernel at `address` (kernels.h, the table of kernels.c) with the GIL
- * released, and returns the IKSolutions.
+ * released, and returns the IKSolutions that the solvers' one constructor builds of them.
  *
  * It answers only the case it is made for and returns NotImplemented for every other input, which
  * the Python face then handles as before (conversion, checks, batches, their error messages):
@@ -18,11 +18,15 @@
  * The kernel's calling convention is that of the compiled solvers:
  *   double one(const double *params, intp n_params, const double *T, double *q, npy_bool *flags)
  * with T C-contiguous (4, 4), q (K, 6) holding the seed in its first row on entry, flags
- * (N_FLAGS, K); it returns the input rotation error (>= 0) or -status, a refusal whose message is
- * messages[status] (ValueError "T <message>").
+ * (N_FLAGS, K); it returns the input rotation error (>= 0) or -status, a refusal raised as
+ * PoseError((), status).
  *
- * configure(cls, n_flags, messages) is called once by screwik.solvers._base: the result class
- * (its slots q, _flags, _deviation are set here), the number of flag rows and the messages.
+ * configure(cls, fields, n_flags, pose_error, n_status) is called once by screwik.solutions: the
+ * result class and the names of the three attributes its constructor sets (q, flags, rotation
+ * error: the class's to name, never spelled here), the number of flag rows, the exception class
+ * of a refused pose and the number of status codes (1 .. n_status - 1 are refusals).
+ * new_result(q, flags, rotation_error) is that constructor, the one every solver path uses
+ * (IKSolutions._from_kernel calls it; solve below builds its result with it).
  */
 #define SCREWIK_IMPORTS_ARRAY
 #include "pyarrays.h"
@@ -37,9 +41,10 @@ enum { N_FLAGS_MAX = 8 };
 typedef double (*one_pose_fn)(const double *, npy_intp, const double *, double *, npy_bool *);
 
 static PyTypeObject *result_type = NULL;
+static PyObject *result_fields[3] = {NULL, NULL, NULL}; /* q, flags, rotation error */
 static npy_intp n_flags = 0;
-static PyObject *messages = NULL; /* tuple: messages[status] */
-static PyObject *name_q, *name_flags, *name_deviation;
+static PyObject *pose_error = NULL; /* pose_error(index, status) */
+static Py_ssize_t n_status = 0;
 
 static int
 is_plain_float64(PyObject *obj)
@@ -54,21 +59,74 @@ is_plain_float64(PyObject *obj)
 static PyObject *
 configure(PyObject *self, PyObject *args)
 {
-    PyObject *cls, *msgs;
-    Py_ssize_t flags;
-    if (!PyArg_ParseTuple(args, "O!nO!", &PyType_Type, &cls, &flags, &PyTuple_Type, &msgs)) {
+    PyObject *cls, *fields, *error_type;
+    Py_ssize_t flags, statuses;
+    if (!PyArg_ParseTuple(args, "O!O!nO!n", &PyType_Type, &cls, &PyTuple_Type, &fields, &flags,
+                          &PyType_Type, &error_type, &statuses)) {
         return NULL;
     }
-    if (flags <= 0) {
-        PyErr_SetString(PyExc_ValueError, "n_flags must be positive");
+    if (PyTuple_GET_SIZE(fields) != 3) {
+        PyErr_SetString(PyExc_ValueError, "fields must name three attributes");
+        return NULL;
+    }
+    for (int i = 0; i < 3; i++) {
+        if (!PyUnicode_CheckExact(PyTuple_GET_ITEM(fields, i))) {
+            PyErr_SetString(PyExc_TypeError, "fields must be strings");
+            return NULL;
+        }
+    }
+    if (!PyType_IsSubtype((PyTypeObject *)error_type, (PyTypeObject *)PyExc_ValueError)) {
+        PyErr_SetString(PyExc_TypeError, "pose_error must be a ValueError subclass");
+        return NULL;
+    }
+    if (flags <= 0 || statuses <= 1) {
+        PyErr_SetString(PyExc_ValueError, "n_flags must be positive and n_status above 1");
         return NULL;
     }
     Py_INCREF(cls);
     Py_XSETREF(result_type, (PyTypeObject *)cls);
-    Py_INCREF(msgs);
-    Py_XSETREF(messages, msgs);
+    for (int i = 0; i < 3; i++) {
+        PyObject *name = PyTuple_GET_ITEM(fields, i);
+        Py_INCREF(name);
+        PyUnicode_InternInPlace(&name);
+        Py_XSETREF(result_fields[i], name);
+    }
+    Py_INCREF(error_type);
+    Py_XSETREF(pose_error, error_type);
     n_flags = flags;
+    n_status = statuses;
     Py_RETURN_NONE;
+}
+
+/* The result (q, flags, rotation_error): a new instance of the configured class with its three
+ * fields set, the one constructor of the solvers' results. */
+static PyObject *
+build_result(PyObject *q, PyObject *flags, PyObject *rotation_error)
+{
+    PyObject *result = result_type->tp_alloc(result_type, 0);
+    if (result == NULL) {
+        return NULL;
+    }
+    if (PyObject_GenericSetAttr(result, result_fields[0], q) < 0
+        || PyObject_GenericSetAttr(result, result_fields[1], flags) < 0
+        || PyObject_GenericSetAttr(result, result_fields[2], rotation_error) < 0) {
+        Py_CLEAR(result);
+    }
+    return result;
+}
+
+static PyObject *
+new_result(PyObject *self, PyObject *const *args, Py_ssize_t nargs)
+{
+    if (nargs != 3) {
+        PyErr_SetString(PyExc_TypeError, "new_result(q, flags, rotation_error) takes 3 arguments");
+        return NULL;
+    }
+    if (result_type == NULL) {
+        PyErr_SetString(PyExc_RuntimeError, "screwik._onepose is not configured");
+        return NULL;
+    }
+    return build_result(args[0], args[1], args[2]);
 }
 
 static PyObject *
@@ -171,12 +229,15 @@ solve(PyObject *self, PyObject *const *args, Py_ssize_t nargs)
     error = kernel(params_data, n_params, pose, q_data, flags_data);
     Py_END_ALLOW_THREADS
 
-    PyObject *result = NULL, *deviation = NULL;
+    PyObject *result = NULL, *rotation_error = NULL;
     if (!(error >= 0.0)) {
         double code = -error; /* NaN fails both comparisons */
-        if (code >= 1.0 && code < (double)PyTuple_GET_SIZE(messages)) {
-            PyErr_Format(PyExc_ValueError, "T %U",
-                         PyTuple_GET_ITEM(messages, (Py_ssize_t)code));
+        if (code >= 1.0 && code < (double)n_status) {
+            PyObject *exc = PyObject_CallFunction(pose_error, "()n", (Py_ssize_t)code);
+            if (exc != NULL) {
+                PyErr_SetObject((PyObject *)Py_TYPE(exc), exc);
+                Py_DECREF(exc);
+            }
         }
         else {
             /* never for screwik's kernels, which return -status with a known status */
@@ -185,34 +246,26 @@ solve(PyObject *self, PyObject *const *args, Py_ssize_t nargs)
         }
         goto done;
     }
-    deviation = PyFloat_FromDouble(error);
-    if (deviation == NULL) {
+    rotation_error = PyFloat_FromDouble(error);
+    if (rotation_error == NULL) {
         goto done;
     }
-    result = result_type->tp_alloc(result_type, 0);
-    if (result == NULL) {
-        goto done;
-    }
-    if (PyObject_GenericSetAttr(result, name_q, q) < 0
-        || PyObject_GenericSetAttr(result, name_flags, flags) < 0
-        || PyObject_GenericSetAttr(result, name_deviation, deviation) < 0) {
-        Py_CLEAR(result);
-    }
+    result = build_result(q, flags, rotation_error);
 done:
     Py_DECREF(q);
     Py_DECREF(flags);
-    Py_XDECREF(deviation);
+    Py_XDECREF(rotation_error);
     return result;
 }
 
 
-/* solve_many(address, params, T, seed, q, flags, deviation, status, n_threads): the one batch
- * driver of every family. T (n, 4, 4), seed (n, 6) or (1, 6), q (n, K, 6), flags (N_FLAGS, n, K),
- * deviation (n,) float64 and status (n,) int8, all C-contiguous, the outputs writable (checked
+/* solve_many(address, params, T, seed, q, flags, rotation_error, status, n_threads): the one
+ * batch driver of every family. T (n, 4, 4), seed (n, 6) or (1, 6), q (n, K, 6), flags
+ * (N_FLAGS, n, K), rotation_error (n,) float64 and status (n,) int8, all C-contiguous, the outputs writable (checked
  * here). Each pose is solved by the one-pose kernel at address, on n_threads threads (the calling
  * one among them) with the GIL released; a pose is a unit of work taken in chunks from a shared
  * counter, so that poses of uneven cost (the general solver's) spread over the threads. A refused
- * pose gets its status, NaN angles, no flags and deviation 0. */
+ * pose gets its status, NaN angles, no flags and rotation error 0. */
 
 enum { CHUNK = 64, MAX_K = 64 };
 
@@ -221,7 +274,7 @@ typedef struct {
     const double *params;
     npy_intp n_params, n, K, seed_stride;
     const double *T, *seed;
-    double *q, *deviation;
+    double *q, *rotation_error;
     npy_bool *flags;
     npy_int8 *status;
 } batch_job;
@@ -239,7 +292,7 @@ solve_range(void *ctx, intptr_t start, intptr_t stop)
         double error = job->kernel(job->params, job->n_params, job->T + 16 * m, q, local);
         if (error >= 0.0) {
             job->status[m] = 0;
-            job->deviation[m] = error;
+            job->rotation_error[m] = error;
             for (npy_intp f = 0; f < n_flags; f++) {
                 memcpy(job->flags + (f * n + m) * K, local + f * K, K * sizeof(npy_bool));
             }
@@ -247,7 +300,7 @@ solve_range(void *ctx, intptr_t start, intptr_t stop)
         else {
             double code = -error;
             job->status[m] = (code >= 1.0 && code < 127.0) ? (npy_int8)code : (npy_int8)127;
-            job->deviation[m] = 0.0;
+            job->rotation_error[m] = 0.0;
             for (npy_intp i = 0; i < K * 6; i++) {
                 q[i] = NAN;
             }
@@ -291,7 +344,7 @@ solve_many(PyObject *self, PyObject *const *args, Py_ssize_t nargs)
 {
     if (nargs != 9) {
         PyErr_SetString(PyExc_TypeError, "solve_many(address, params, T, seed, q, flags, "
-                                         "deviation, status, n_threads) takes 9 arguments");
+                                         "rotation_error, status, n_threads) takes 9 arguments");
         return NULL;
     }
     if (result_type == NULL) {
@@ -335,7 +388,7 @@ solve_many(PyObject *self, PyObject *const *args, Py_ssize_t nargs)
     npy_intp q_shape[3] = {n, K, 6}, flags_shape[3] = {n_flags, n, K}, vec_shape[1] = {n};
     if (sk_check_array(args[4], "q", NPY_DOUBLE, 3, q_shape, 1) < 0
         || sk_check_array(args[5], "flags", NPY_BOOL, 3, flags_shape, 1) < 0
-        || sk_check_array(args[6], "deviation", NPY_DOUBLE, 1, vec_shape, 1) < 0
+        || sk_check_array(args[6], "rotation_error", NPY_DOUBLE, 1, vec_shape, 1) < 0
         || sk_check_array(args[7], "status", NPY_INT8, 1, vec_shape, 1) < 0) {
         return NULL;
     }
@@ -357,7 +410,7 @@ solve_many(PyObject *self, PyObject *const *args, Py_ssize_t nargs)
     job.seed = (const double *)PyArray_DATA((PyArrayObject *)args[3]);
     job.q = (double *)PyArray_DATA((PyArrayObject *)args[4]);
     job.flags = (npy_bool *)PyArray_DATA((PyArrayObject *)args[5]);
-    job.deviation = (double *)PyArray_DATA((PyArrayObject *)args[6]);
+    job.rotation_error = (double *)PyArray_DATA((PyArrayObject *)args[6]);
     job.status = (npy_int8 *)PyArray_DATA((PyArrayObject *)args[7]);
     int failed;
     Py_BEGIN_ALLOW_THREADS
@@ -392,11 +445,15 @@ kernel_table(void)
 
 static PyMethodDef methods[] = {
     {"configure", configure, METH_VARARGS,
-     "configure(cls, n_flags, messages): the result class, flag rows and refusal messages."},
+     "configure(cls, fields, n_flags, pose_error, n_status): the result class and the fields its "
+     "constructor sets, flag rows, the refused pose's exception and the number of statuses."},
+    {"new_result", (PyCFunction)(void (*)(void))new_result, METH_FASTCALL,
+     "new_result(q, flags, rotation_error) -> the result (IKSolutions._from_kernel)."},
     {"solve", (PyCFunction)(void (*)(void))solve, METH_FASTCALL,
      "solve(address, params, T, K, seed) -> IKSolutions, or NotImplemented for another input."},
     {"solve_many", (PyCFunction)(void (*)(void))solve_many, METH_FASTCALL,
-     "solve_many(address, params, T, seed, q, flags, deviation, status, n_threads): a batch."},
+     "solve_many(address, params, T, seed, q, flags, rotation_error, status, n_threads): a "
+     "batch."},
     {NULL, NULL, 0, NULL},
 };
 
@@ -410,12 +467,6 @@ PyMODINIT_FUNC
 PyInit__onepose(void)
 {
     import_array();
-    name_q = PyUnicode_InternFromString("q");
-    name_flags = PyUnicode_InternFromString("_flags");
-    name_deviation = PyUnicode_InternFromString("_deviation");
-    if (name_q == NULL || name_flags == NULL || name_deviation == NULL) {
-        return NULL;
-    }
     PyObject *m = PyModule_Create(&module);
     if (m == NULL) {
         return NULL;

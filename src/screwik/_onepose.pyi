@@ -5,7 +5,15 @@ from numpy.typing import NDArray
 
 kernels: dict[str, tuple[int, int]]
 
-def configure(cls: type, n_flags: int, messages: tuple[str, ...], /) -> None: ...
+def configure(
+    cls: type,
+    fields: tuple[str, str, str],
+    n_flags: int,
+    pose_error: type[ValueError],
+    n_status: int,
+    /,
+) -> None: ...
+def new_result(q: Any, flags: Any, rotation_error: Any, /) -> Any: ...
 def solve(address: int, params: Any, T: Any, K: int, seed: Any, /) -> Any: ...
 def solve_many(
     address: int,
@@ -14,7 +22,7 @@ def solve_many(
     seed: Any,
     q: Any,
     flags: Any,
-    deviation: Any,
+    rotation_error: Any,
     status: Any,
     n_threads: int,
     /,
@@ -54,7 +62,7 @@ def follow(
 
 # targets of the reversed solvers (_core/bind_targets.c)
 def inverse_targets(
-    T: Any, length_scale: float, out: Any, deviation: Any, status: Any, /
+    T: Any, length_scale: float, out: Any, rotation_error: Any, status: Any, /
 ) -> None: ...
 
 # paths (_core/bind_path.c)

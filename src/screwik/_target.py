@@ -12,7 +12,7 @@ X ← X (3I − XᵀX) / 2 (Björck and Bowie 1971; Higham, *Functions of Matric
 converges quadratically from there: 2e-6 → 4e-12 → round-off in two steps. The solver then solves
 that rotation exactly, and reports how far the input was from it (``max |R_in − R|`` entrywise).
 
-The rules, in order (each a status code the Python face turns into a ``ValueError``):
+The rules, in order (each a status code, raised as a :class:`PoseError`):
 
 1. every entry finite;
 2. bottom row [0, 0, 0, 1] to ``INPUT_RTOL``;
@@ -24,9 +24,12 @@ The rules, in order (each a status code the Python face turns into a ``ValueErro
 
 from __future__ import annotations
 
+from collections.abc import Iterable
+from typing import SupportsIndex
+
 from .tolerances import INPUT_RTOL, MAX_DISTANCE_RATIO
 
-__all__ = ["STATUS_MESSAGES"]
+__all__ = ["STATUS_MESSAGES", "PoseError"]
 
 OK, NOT_FINITE, BAD_BOTTOM_ROW, NOT_ROTATION, TOO_FAR = 0, 1, 2, 3, 4
 
@@ -42,3 +45,34 @@ STATUS_MESSAGES = {
         "check the unit of length (millimetres for a robot in metres?)"
     ),
 }
+
+
+class PoseError(ValueError):
+    """A pose that inverse kinematics refuses, and where it is in the batch.
+
+    Raised by every solver for a pose that breaks a rule of the module docstring; a
+    ``ValueError``, so code that catches that still does. The message names the pose for a
+    person (``"T at index (2, 0) contains NaN or infinity"``, ``"T ..."`` for one pose); code
+    reads the attributes.
+
+    Parameters
+    ----------
+    index : iterable of int
+        The pose's index in the batch shape of T (..., 4, 4); ``()`` for one pose (4, 4).
+    status : int
+        The rule it breaks: a key of :data:`STATUS_MESSAGES` (``NOT_FINITE`` ... ``TOO_FAR``).
+
+    Attributes
+    ----------
+    index : tuple of int
+    status : int
+    """
+
+    def __init__(self, index: Iterable[SupportsIndex], status: int) -> None:
+        self.index = tuple(int(i) for i in index)
+        self.status = int(status)
+        where = f" at index {self.index}" if self.index else ""
+        super().__init__(f"T{where} {STATUS_MESSAGES[self.status]}")
+
+    def __reduce__(self) -> tuple[type[PoseError], tuple[tuple[int, ...], int]]:
+        return type(self), (self.index, self.status)

@@ -28,6 +28,7 @@ from __future__ import annotations
 
 import dataclasses
 import math
+import warnings
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 from enum import Enum
@@ -371,9 +372,21 @@ class Classification:
     summary: str = ""
 
     @property
-    def deviation(self) -> float:
-        """Largest vanishing measure: how far the robot is from an ideal arm of its family."""
+    def family_distance(self) -> float:
+        """How far the robot is from an ideal arm of its family: the largest vanishing measure
+        (radians for directions, × length_scale for points); 0.0 for GENERAL."""
         return max((c.measured for c in self.conditions if c.vanishing), default=0.0)
+
+    @property
+    def deviation(self) -> float:
+        """The former name of :attr:`family_distance` (deprecated: "deviation" was also the
+        input rotation error of a solution)."""
+        warnings.warn(
+            "Classification.deviation is now Classification.family_distance",
+            DeprecationWarning,
+            stacklevel=2,
+        )
+        return self.family_distance
 
     @property
     def exact(self) -> bool:
@@ -384,7 +397,7 @@ class Classification:
         """One line: family, direction, exactness and the measured conditions."""
         if self.family is Family.GENERAL:
             return "general (in no closed-form family)"
-        how = "exactly" if self.exact else f"nearly (deviation {self.deviation:.2g})"
+        how = "exactly" if self.exact else f"nearly (deviation {self.family_distance:.2g})"
         where = ", reversed chain" if self.reversed else ""
         measured = "; ".join(c.describe() for c in self.conditions)
         return f"{self.family.value}{where}, {how}: {self.summary}; {measured}"
@@ -447,7 +460,7 @@ def ideal_model(robot: Robot, classification: Classification | None = None) -> R
     group's least-squares common point. Each axis keeps, as its stored point, the point of its new
     line nearest the old stored point, so ``length_scale`` moves only by the idealisation. Home
     pose, joint limits, name and source are kept. The changes are of the order of
-    :attr:`Classification.deviation` (radians for directions, × length_scale for points).
+    :attr:`Classification.family_distance` (radians for directions, × length_scale for points).
 
     Parameters
     ----------
@@ -458,13 +471,13 @@ def ideal_model(robot: Robot, classification: Classification | None = None) -> R
     Returns
     -------
     Robot
-        The ideal model; ``robot`` itself when its deviation is exactly 0 (or it is GENERAL).
-        A robot exactly in its family (deviation ≤ ``GEOMETRY_RTOL``) is idealised too: that
+        The ideal model; ``robot`` itself when its family distance is exactly 0 (or it is GENERAL).
+        A robot exactly in its family (family distance ≤ ``GEOMETRY_RTOL``) is idealised too: that
         moves it by at most ``GEOMETRY_RTOL`` × reach, and its solver then meets its family's
         conditions whatever length scale it measures them with (a reversed chain's differs).
     """
     c = classify(robot) if classification is None else classification
-    if c.family is Family.GENERAL or c.deviation == 0.0:
+    if c.family is Family.GENERAL or c.family_distance == 0.0:
         return robot
     spec = next(s for s in _SPECS if s.family is c.family)
     parallel, meet, _, _ = _spec_groups(spec, c.reversed)

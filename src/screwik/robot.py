@@ -701,8 +701,11 @@ class Robot:
         ------
         ValueError
             If no solver covers the robot (the message gives its classification), or ``T`` /
-            ``seed`` have the wrong shape, NaN, infinity or complex numbers, or ``T`` is not a
-            rigid transform, or is absurdly far (:data:`~screwik.tolerances.MAX_DISTANCE_RATIO`).
+            ``seed`` have the wrong shape or complex numbers, or ``seed`` NaN or infinity.
+        PoseError
+            A ``ValueError`` too: if a pose of ``T`` has NaN or infinity, is not a rigid
+            transform, or is absurdly far (:data:`~screwik.tolerances.MAX_DISTANCE_RATIO`);
+            ``index`` is its index in the batch (``()`` for one pose), ``status`` the rule.
         """
         solutions = self._ik_solver.solve(T, seed)
         if within_limits and self.joint_limits is not None:

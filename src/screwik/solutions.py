@@ -11,6 +11,8 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from . import _onepose
+from ._target import STATUS_MESSAGES, PoseError
 from ._validation import as_float_array, broadcast_batch, real_array
 
 __all__ = [
@@ -56,7 +58,7 @@ class IKSolutions:
         iterate, not a solution. Never set for an exact closed-form branch.
     """
 
-    __slots__ = ("_deviation", "_flags", "q")
+    __slots__ = ("_flags", "_rotation_error", "q")
 
     def __init__(
         self,
@@ -72,31 +74,45 @@ class IKSolutions:
             unconverged = np.zeros_like(valid)
         self._flags = np.stack([valid, least_squares, singular, unconverged])
         batch = q.shape[:-2]
-        self._deviation: NDArray[np.float64] | float = (
+        self._rotation_error: NDArray[np.float64] | float = (
             np.zeros(batch) if input_rotation_error is None else np.asarray(input_rotation_error)
         )
 
-    @classmethod
-    def _from_flags(cls, q: NDArray[np.float64], flags: NDArray[np.bool_]) -> IKSolutions:
-        """The solvers' constructor: ``flags`` (4, ..., K) = valid, least squares, singular,
-        unconverged (rows :data:`VALID`, :data:`LEAST_SQUARES`, :data:`SINGULAR`,
-        :data:`UNCONVERGED`)."""
-        return cls._from_kernel(q, flags, np.zeros(q.shape[:-2]))
-
-    @classmethod
+    @staticmethod
     def _from_kernel(
-        cls,
         q: NDArray[np.float64],
         flags: NDArray[np.bool_],
-        deviation: NDArray[np.float64] | float,
+        rotation_error: NDArray[np.float64] | float,
     ) -> IKSolutions:
-        """The compiled solvers' constructor: ``deviation`` holds the input rotation error of
-        each pose, any shape of the right size (a float for one pose: shaped on access)."""
-        solutions = cls.__new__(cls)
-        solutions.q = q
-        solutions._flags = flags
-        solutions._deviation = deviation
+        """The solvers' constructor, the one every solver path builds its result with: the
+        compiled ``screwik._onepose.new_result``, which the one-pose C call uses too (told the
+        fields to set by :data:`_KERNEL_FIELDS`, so that no other module names them).
+
+        Parameters
+        ----------
+        q : ndarray, (..., K, 6)
+            The solutions, NaN where a slot is empty (owned by the result from here on).
+        flags : ndarray of bool, (4, ..., K)
+            Rows :data:`VALID`, :data:`LEAST_SQUARES`, :data:`SINGULAR`, :data:`UNCONVERGED`, the
+            layout the kernels write.
+        rotation_error : ndarray, float
+            :attr:`input_rotation_error` of each pose, any shape of the batch's size (a float for
+            one pose: shaped on access).
+        """
+        solutions: IKSolutions = _onepose.new_result(q, flags, rotation_error)
         return solutions
+
+    def _with_solutions(self, q: NDArray[np.float64], flags: NDArray[np.bool_]) -> IKSolutions:
+        """A result of the same poses with other solutions ``q`` (..., K', 6) and ``flags``
+        (4, ..., K'), their input rotation error kept (a solver refining another's result)."""
+        return IKSolutions._from_kernel(q, flags, self._rotation_error)
+
+    @property
+    def flags(self) -> NDArray[np.bool_]:
+        """(4, ..., K) bool: the four flags as one array, rows :data:`VALID`,
+        :data:`LEAST_SQUARES`, :data:`SINGULAR` and :data:`UNCONVERGED` (the attributes
+        ``valid`` ... ``unconverged`` are its rows)."""
+        return self._flags
 
     @property
     def valid(self) -> NDArray[np.bool_]:
@@ -123,7 +139,7 @@ class IKSolutions:
         entrywise change, max |R_in − R|: 0 (or round-off) for an exact rotation, at most about
         :data:`~screwik.tolerances.INPUT_RTOL` for an accepted one.
         """
-        return np.reshape(self._deviation, self.q.shape[:-2])
+        return np.reshape(self._rotation_error, self.q.shape[:-2])
 
     @property
     def unconverged(self) -> NDArray[np.bool_]:
@@ -214,6 +230,11 @@ class IKSolutions:
         return IKSolutionsWithinLimits(self, _check_limits(joint_limits))
 
 
+#: The slots :meth:`IKSolutions._from_kernel` sets, in its arguments' order.
+_KERNEL_FIELDS = ("q", "_flags", "_rotation_error")
+_onepose.configure(IKSolutions, _KERNEL_FIELDS, N_FLAGS, PoseError, max(STATUS_MESSAGES) + 1)
+
+
 class IKSolutionsWithinLimits(IKSolutions):
     """The solutions of :meth:`IKSolutions.within_limits`: all representatives inside the limits.
 
@@ -244,7 +265,7 @@ class IKSolutionsWithinLimits(IKSolutions):
             )
             base = base.base
         self.base = base
-        self._deviation = base._deviation
+        self._rotation_error = base._rotation_error
         self.joint_limits = joint_limits
         span = joint_limits[:, 1] - joint_limits[:, 0]
         finite = np.isfinite(span)

@@ -150,7 +150,8 @@ def _how_solved(c: Classification) -> str:
     where = ", read from the tool" if c.reversed else ""
     if c.exact:
         return f"closed form{where}"
-    return f"calibrated: ideal model in closed form{where}, refined (deviation {c.deviation:.1e})"
+    distance = c.family_distance
+    return f"calibrated: ideal model in closed form{where}, refined (deviation {distance:.1e})"
 
 
 def cmd_ik(args: argparse.Namespace, out: TextIO) -> int:

@@ -58,7 +58,7 @@ def _build(robot: Robot, match: Classification) -> Solver:
     if match.family is Family.GENERAL:  # exact for every arm: no ideal model, no refinement
         return make(robot)
     # Exact or near, the family solver gets the ideal model: exactly in its family whichever
-    # direction it reads the chain (a deviation at the threshold can sit above it measured on
+    # direction it reads the chain (a family distance at the threshold can sit above it measured on
     # the reversed chain's length scale), and the robot itself when nothing is off.
     model = ideal_model(robot, match)
     solver: Solver = ReversedSolver(model, make) if match.reversed else make(model)
@@ -66,7 +66,7 @@ def _build(robot: Robot, match: Classification) -> Solver:
         return solver
     general = _SOLVERS.get(Family.GENERAL)
     fallback = None if general is None else (lambda: general(robot))
-    return RefinedSolver(robot, model, solver, match.deviation, fallback)
+    return RefinedSolver(robot, model, solver, match.family_distance, fallback)
 
 
 def _first_solver(robot: Robot) -> tuple[Solver | None, list[str]]:

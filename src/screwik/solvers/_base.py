@@ -15,7 +15,8 @@ packed parameter vector (read-only float64, laid out by the family's ``_FIELDS``
 
 A one-pose :meth:`KernelSolver.solve` crosses from Python to the kernel in one C call
 (``screwik._onepose.solve``: the checks of T, the outputs' allocation, the call with the GIL
-released, the result object); a pose or seed that call is not made for (a list, float32, a
+released, the result built by :meth:`IKSolutions._from_kernel`, a refused pose raised as
+:class:`~screwik.PoseError`); a pose or seed that call is not made for (a list, float32, a
 strided seed) is converted and checked here, then solved by the same call. A batch goes to the
 one batch driver of every family (``screwik._onepose.solve_many``), on
 :func:`screwik._parallel.batch_threads` threads.
@@ -30,16 +31,10 @@ from numpy.typing import ArrayLike, NDArray
 
 from .. import _onepose
 from .._parallel import PARALLEL_MIN, batch_threads
-from .._target import STATUS_MESSAGES
+from .._target import PoseError
 from ..solutions import N_FLAGS, IKSolutions
 
 __all__ = ["PARALLEL_MIN", "KernelSolver", "Solver", "as_pose_array", "check_seed", "core_kernel"]
-
-_onepose.configure(
-    IKSolutions,
-    N_FLAGS,
-    tuple(STATUS_MESSAGES.get(code, "") for code in range(max(STATUS_MESSAGES) + 1)),
-)
 
 
 class Solver(Protocol):
@@ -170,16 +165,23 @@ class KernelSolver:
         K = self.n_solutions
         q = np.empty((n, K, 6))
         flags = np.empty((N_FLAGS, n, K), dtype=np.bool_)
-        deviation = np.empty(n)
+        rotation_error = np.empty(n)
         status = np.empty(n, dtype=np.int8)
         _onepose.solve_many(
-            address, self._params, flat, seed_flat, q, flags, deviation, status, batch_threads(n)
+            address,
+            self._params,
+            flat,
+            seed_flat,
+            q,
+            flags,
+            rotation_error,
+            status,
+            batch_threads(n),
         )
         bad = np.flatnonzero(status)
         if bad.size:
-            where = tuple(int(i) for i in np.unravel_index(bad[0], batch))
-            raise ValueError(f"T at index {where} {STATUS_MESSAGES[int(status[bad[0]])]}")
+            raise PoseError(np.unravel_index(bad[0], batch), int(status[bad[0]]))
         shape = (*batch, K)
         return IKSolutions._from_kernel(
-            q.reshape(*shape, 6), flags.reshape(N_FLAGS, *shape), deviation.reshape(batch)
+            q.reshape(*shape, 6), flags.reshape(N_FLAGS, *shape), rotation_error.reshape(batch)
         )

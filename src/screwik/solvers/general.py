@@ -121,25 +121,26 @@ def _probe_joints() -> NDArray[np.float64]:
 def _solve_with(
     params: NDArray[np.float64], poses: NDArray[np.float64], kernel: str = "general"
 ) -> tuple[NDArray[np.float64], NDArray[np.bool_], NDArray[np.float64]]:
-    """The C kernel ``kernel`` on the poses (n, 4, 4), on every thread: (q, flags, deviation)."""
+    """The C kernel ``kernel`` on the poses (n, 4, 4), on every thread: (q, flags, the input
+    rotation errors)."""
     from .. import _onepose  # built, or core_kernel below has said how to build it
 
     address = core_kernel(kernel)
     n = poses.shape[0]
     q = np.empty((n, N_SOLUTIONS, 6))
     flags = np.empty((N_FLAGS, n, N_SOLUTIONS), dtype=np.bool_)
-    deviation = np.empty(n)
+    rotation_error = np.empty(n)
     seeds = np.zeros((1, 6))
     _onepose.solve_many(
-        address, params, np.ascontiguousarray(poses), seeds, q, flags, deviation,
+        address, params, np.ascontiguousarray(poses), seeds, q, flags, rotation_error,
         np.empty(n, dtype=np.int8), num_threads(),
     )  # fmt: skip
-    return q, flags, deviation
+    return q, flags, rotation_error
 
 
 def _doubtful_count(params: NDArray[np.float64], poses: NDArray[np.float64]) -> int:
     """How many of the poses (n, 4, 4) arrangement 0 of ``params`` alone finds doubtful: the C
-    kernel ``general_doubtful`` answers 1 or 0 per pose, in place of the pose's deviation."""
+    kernel ``general_doubtful`` answers 1 or 0 per pose, in place of its input rotation error."""
     return int(np.sum(_solve_with(params, poses, "general_doubtful")[2]))
 
 

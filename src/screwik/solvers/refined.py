@@ -38,7 +38,6 @@ would be wrong by about the deviation times the reach, unflagged. Instead:
 from __future__ import annotations
 
 import math
-import re
 from collections.abc import Callable
 from typing import TYPE_CHECKING
 
@@ -51,6 +50,7 @@ from .._onepose import refine_and_widen as _refine_and_widen
 from .._onepose import refine_many as _refine_many
 from .._onepose import widen as _widen
 from .._parallel import batch_threads
+from .._target import PoseError
 from ..solutions import LEAST_SQUARES, N_FLAGS, UNCONVERGED, VALID, IKSolutions
 from ._base import Solver, as_pose_array, check_seed
 from .reversed import inverse_poses
@@ -151,8 +151,9 @@ class RefinedSolver:
         The true (calibrated) arm.
     ideal_solver : Solver
         The closed-form solver of its :func:`~screwik.families.ideal_model`.
-    deviation : float
-        How far the robot is from that model (:attr:`~screwik.families.Classification.deviation`):
+    family_distance : float
+        How far the robot is from that model
+        (:attr:`~screwik.families.Classification.family_distance`):
         a least-squares branch that misses the pose by more than ``REACH_GAP_FACTOR`` times
         this is out of the true model's reach too, and is not searched.
     """
@@ -162,7 +163,7 @@ class RefinedSolver:
         robot: Robot,
         ideal_robot: Robot,
         ideal_solver: Solver,
-        deviation: float,
+        family_distance: float,
         fallback: Callable[[], Solver] | None = None,
     ) -> None:
         self.robot = robot
@@ -172,7 +173,7 @@ class RefinedSolver:
         # branches (near a singularity a calibrated arm can have 10) get slots of their own.
         self._family_slots = ideal_solver.n_solutions
         self.n_solutions = self._family_slots if fallback is None else GENERAL_SLOTS
-        self._params = _pack(robot, REACH_GAP_FACTOR * deviation)
+        self._params = _pack(robot, REACH_GAP_FACTOR * family_distance)
         self._make_fallback = fallback
         self._fallback: Solver | None = None
 
@@ -200,10 +201,11 @@ class RefinedSolver:
                 part = self._solve_part(
                     T_flat[start:stop], None if seeds is None else seeds[start:stop]
                 )
-            except ValueError as exc:  # name the pose by its index in the whole batch
-                raise _in_batch(exc, start, batch) from None
+            except PoseError as exc:  # name the pose by its index in the whole batch
+                flat = start + exc.index[0]
+                raise PoseError(np.unravel_index(flat, batch), exc.status) from None
             q[start:stop] = part.q
-            flags[:, start:stop] = part._flags
+            flags[:, start:stop] = part.flags
             error[start:stop] = part.input_rotation_error
         K = self.n_solutions
         return IKSolutions._from_kernel(
@@ -221,17 +223,15 @@ class RefinedSolver:
         # The inner solver's result is this call's own: refine it in place.
         q = np.ascontiguousarray(sols.q).reshape(-1, K, 6)
         q_ideal = q.copy() if self._make_fallback is not None else q
-        flags = np.ascontiguousarray(sols._flags).reshape(sols._flags.shape[0], -1, K)
+        flags = np.ascontiguousarray(sols.flags).reshape(sols.flags.shape[0], -1, K)
         met = np.zeros(q.shape[:2], dtype=np.bool_)
         _refine_many(self._params, T_flat, q, flags, met, batch_threads(q.shape[0]))
         self._compensate(T_flat, q, flags, met)
         if self._make_fallback is not None:
             q, flags = self._fall_back(T_flat, q, flags, met, q_ideal)
         K = self.n_solutions
-        return IKSolutions._from_kernel(
-            q.reshape(*batch, K, 6),
-            flags.reshape(flags.shape[0], *batch, K),
-            sols.input_rotation_error,
+        return sols._with_solutions(
+            q.reshape(*batch, K, 6), flags.reshape(flags.shape[0], *batch, K)
         )
 
     def _solve_one(self, T: NDArray[np.float64], seed: ArrayLike | None) -> IKSolutions:
@@ -241,7 +241,7 @@ class RefinedSolver:
         sols = self.inner.solve(T, seed)  # checks T and the seed
         K = self._family_slots
         q = np.ascontiguousarray(sols.q)  # a fresh (K, 6): refined in place
-        flags = np.ascontiguousarray(sols._flags)
+        flags = np.ascontiguousarray(sols.flags)
         q_ideal = np.empty_like(q)
         met = np.zeros(K, dtype=np.bool_)
         q_out = np.empty((self.n_solutions, 6))
@@ -256,7 +256,7 @@ class RefinedSolver:
                 T_flat, q_flat, flags_flat, met_flat, q_ideal.reshape(1, K, 6)
             )
             q_out, flags_out = wide_q[0], wide_flags[:, 0]
-        return IKSolutions._from_kernel(q_out, flags_out, sols._deviation)
+        return sols._with_solutions(q_out, flags_out)
 
     def _fall_back(
         self,
@@ -345,17 +345,3 @@ class RefinedSolver:
         # np.nonzero's index arrays are strided views of one array: the C call takes them dense
         poses, slots = np.ascontiguousarray(poses), np.ascontiguousarray(slots)
         _polish(self._params, T, q, flags, met, poses, slots, candidates)
-
-
-_INDEX_MESSAGE = re.compile(r"^T at index \((\d+),\) (.*)$", re.DOTALL)
-
-
-def _in_batch(exc: ValueError, start: int, batch: tuple[int, ...]) -> ValueError:
-    """The solvers' "T at index (i,) ..." for pose i of a part starting at ``start``, as the
-    index of that pose in the whole batch."""
-    match = _INDEX_MESSAGE.match(str(exc))
-    if match is None:
-        return exc
-    flat = start + int(match.group(1))
-    where = tuple(int(i) for i in np.unravel_index(flat, batch))
-    return ValueError(f"T at index {where} {match.group(2)}")

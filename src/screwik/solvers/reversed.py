@@ -27,7 +27,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from .._onepose import inverse_targets as _inverse_targets
-from .._target import STATUS_MESSAGES
+from .._target import PoseError
 from ..solutions import IKSolutions
 from ._base import Solver, as_pose_array
 
@@ -71,23 +71,19 @@ def inverse_targets(
 
     Raises
     ------
-    ValueError
-        Where a target is not accepted by :func:`screwik._target.read_target` (the message of
-        the solvers, with the index in a batch).
+    PoseError
+        Where a target is not accepted by ``read_target`` (:mod:`screwik._target`), with its
+        index in the batch.
     """
     flat = np.ascontiguousarray(T.reshape(-1, 4, 4), dtype=np.float64)
     out = np.empty_like(flat)
-    deviation = np.empty(flat.shape[0])
+    rotation_error = np.empty(flat.shape[0])
     status = np.empty(flat.shape[0], dtype=np.int8)
-    _inverse_targets(flat, float(length_scale), out, deviation, status)
+    _inverse_targets(flat, float(length_scale), out, rotation_error, status)
     bad = np.flatnonzero(status)
     if bad.size:
-        message = STATUS_MESSAGES[int(status[bad[0]])]
-        if T.ndim == 2:
-            raise ValueError(f"T {message}")
-        where = tuple(int(i) for i in np.unravel_index(bad[0], T.shape[:-2]))
-        raise ValueError(f"T at index {where} {message}")
-    return out.reshape(T.shape), deviation.reshape(T.shape[:-2])
+        raise PoseError(np.unravel_index(bad[0], T.shape[:-2]), int(status[bad[0]]))
+    return out.reshape(T.shape), rotation_error.reshape(T.shape[:-2])
 
 
 def _reversed_joints(seed: ArrayLike) -> ArrayLike:
@@ -118,18 +114,20 @@ class ReversedSolver:
         T_arr = as_pose_array(T)
         if T_arr.shape == (4, 4):  # one pose: no batch bookkeeping
             T_one = np.empty((1, 4, 4))
-            deviation = np.empty(1)
+            rotation_error = np.empty(1)
             status = np.empty(1, dtype=np.int8)
-            _inverse_targets(T_arr.reshape(1, 4, 4), self._length_scale, T_one, deviation, status)
+            _inverse_targets(
+                T_arr.reshape(1, 4, 4), self._length_scale, T_one, rotation_error, status
+            )
             if status[0]:
-                raise ValueError(f"T {STATUS_MESSAGES[int(status[0])]}")
-            error = float(deviation[0])
+                raise PoseError((), int(status[0]))
+            error = float(rotation_error[0])
             sols = self.inner.solve(T_one[0], None if seed is None else _reversed_joints(seed))
-            return IKSolutions._from_kernel(sols.q[:, ::-1].copy(), sols._flags, error)
+            return IKSolutions._from_kernel(sols.q[:, ::-1].copy(), sols.flags, error)
         if T_arr.ndim < 2 or T_arr.shape[-2:] != (4, 4):
             raise ValueError(f"T must have shape (..., 4, 4), got {T_arr.shape}")
-        T_inverse, deviation = inverse_targets(T_arr, self._length_scale)
+        T_inverse, rotation_error = inverse_targets(T_arr, self._length_scale)
         seed_reversed = None if seed is None else _reversed_joints(seed)
         sols = self.inner.solve(T_inverse, seed_reversed)
         q = np.ascontiguousarray(sols.q[..., ::-1])
-        return IKSolutions._from_kernel(q, sols._flags, deviation)
+        return IKSolutions._from_kernel(q, sols.flags, rotation_error)

@@ -331,13 +331,13 @@ def _solve_all(
     bar = _progress_bar(n) if progress and n > PROGRESS_CHUNK else None
     if bar is None:
         sols = robot.ik(poses)  # type: ignore[attr-defined]
-        return np.array(sols.q), np.array(sols._flags)
+        return np.array(sols.q), np.array(sols.flags)
     parts_q, parts_flags = [], []
     with bar:
         for begin in range(0, n, PROGRESS_CHUNK):
             sols = robot.ik(poses[begin : begin + PROGRESS_CHUNK])  # type: ignore[attr-defined]
             parts_q.append(sols.q)
-            parts_flags.append(sols._flags)
+            parts_flags.append(sols.flags)
             bar.update(sols.q.shape[0])
     return np.concatenate(parts_q), np.concatenate(parts_flags, axis=1)
 

@@ -74,7 +74,7 @@ def solve_poses(
             flags[LEAST_SQUARES][at] = branch.least_squares
             flags[SINGULAR][at] = branch.singular
             flags[UNCONVERGED][at] = branch.unconverged
-    return IKSolutions._from_flags(q, flags)
+    return IKSolutions._from_kernel(q, flags, np.zeros(batch))
 
 
 __all__ = ["Branch", "OnePose", "solve_poses"]
