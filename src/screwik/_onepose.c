@@ -98,6 +98,17 @@ configure(PyObject *self, PyObject *args)
     Py_RETURN_NONE;
 }
 
+/* 1 once configure has run; else 0 with a RuntimeError set. */
+static int
+is_configured(void)
+{
+    if (result_type == NULL) {
+        PyErr_SetString(PyExc_RuntimeError, "screwik._onepose is not configured");
+        return 0;
+    }
+    return 1;
+}
+
 /* The result (q, flags, rotation_error): a new instance of the configured class with its three
  * fields set, the one constructor of the solvers' results. */
 static PyObject *
@@ -122,8 +133,7 @@ new_result(PyObject *self, PyObject *const *args, Py_ssize_t nargs)
         PyErr_SetString(PyExc_TypeError, "new_result(q, flags, rotation_error) takes 3 arguments");
         return NULL;
     }
-    if (result_type == NULL) {
-        PyErr_SetString(PyExc_RuntimeError, "screwik._onepose is not configured");
+    if (!is_configured()) {
         return NULL;
     }
     return build_result(args[0], args[1], args[2]);
@@ -136,8 +146,7 @@ solve(PyObject *self, PyObject *const *args, Py_ssize_t nargs)
         PyErr_SetString(PyExc_TypeError, "solve(address, params, T, K, seed) takes 5 arguments");
         return NULL;
     }
-    if (result_type == NULL) {
-        PyErr_SetString(PyExc_RuntimeError, "screwik._onepose is not configured");
+    if (!is_configured()) {
         return NULL;
     }
     PyObject *T_obj = args[2], *seed_obj = args[4];
@@ -347,8 +356,7 @@ solve_many(PyObject *self, PyObject *const *args, Py_ssize_t nargs)
                                          "rotation_error, status, n_threads) takes 9 arguments");
         return NULL;
     }
-    if (result_type == NULL) {
-        PyErr_SetString(PyExc_RuntimeError, "screwik._onepose is not configured");
+    if (!is_configured()) {
         return NULL;
     }
     one_pose_fn kernel = (one_pose_fn)PyLong_AsVoidPtr(args[0]);
