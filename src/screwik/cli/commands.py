@@ -154,7 +154,8 @@ def _how_solved(c: Classification) -> str:
     where = ", read from the tool" if c.reversed else ""
     if c.exact:
         return f"closed form{where}"
-    return f"calibrated: ideal model in closed form{where}, refined (deviation {c.deviation:.1e})"
+    distance = c.family_distance
+    return f"calibrated: ideal model in closed form{where}, refined (deviation {distance:.1e})"
 
 
 @dataclass(frozen=True)
