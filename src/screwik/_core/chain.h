@@ -169,10 +169,10 @@ static inline bool cholesky_solve6(double A[6][7], double dq[6])
     return true;
 }
 
-/* dq = (JᵀJ + μ I)⁻¹ Jᵀ e by Cholesky. Returns false if not positive definite. */
-static inline bool solve_damped(const double J[6][6], const double e[6], double mu, double dq[6])
+/* The normal equations of J dq = e: JᵀJ in the lower triangle of A[:, :6], Jᵀe in A[:, 6] (the
+ * layout cholesky_solve6 takes); a damped solver adds its damping to the diagonal. */
+static inline void normal_equations(const double J[6][6], const double e[6], double A[6][7])
 {
-    double A[6][7];
     for (int r = 0; r < 6; r++) {
         for (int c = 0; c <= r; c++) {
             double acc = 0.0;
@@ -181,12 +181,21 @@ static inline bool solve_damped(const double J[6][6], const double e[6], double 
             }
             A[r][c] = acc;
         }
-        A[r][r] += mu;
         double acc = 0.0;
         for (int k = 0; k < 6; k++) {
             acc += J[k][r] * e[k];
         }
         A[r][6] = acc;
+    }
+}
+
+/* dq = (JᵀJ + μ I)⁻¹ Jᵀ e by Cholesky. Returns false if not positive definite. */
+static inline bool solve_damped(const double J[6][6], const double e[6], double mu, double dq[6])
+{
+    double A[6][7];
+    normal_equations(J, e, A);
+    for (int r = 0; r < 6; r++) {
+        A[r][r] += mu;
     }
     return cholesky_solve6(A, dq);
 }

@@ -791,20 +791,9 @@ static double residual(const double *C, mat3 R_T, vec3 p_T, const double theta[6
 static bool damped_step(const double J[6][6], const double e[6], double lam, double dq[6])
 {
     double A[6][7];
+    normal_equations(J, e, A);
     for (int r = 0; r < 6; r++) {
-        for (int c = 0; c <= r; c++) {
-            double acc = 0.0;
-            for (int k = 0; k < 6; k++) {
-                acc += J[k][r] * J[k][c];
-            }
-            A[r][c] = acc;
-        }
         A[r][r] += lam * (1.0 + A[r][r]);
-        double acc = 0.0;
-        for (int k = 0; k < 6; k++) {
-            acc += J[k][r] * e[k];
-        }
-        A[r][6] = acc;
     }
     return cholesky_solve6(A, dq);
 }
