@@ -1,7 +1,7 @@
-"""Shared, solver-independent checks for the closed-form family solvers (spherical wrist, three
-parallel): random arms of each family built from its definition, round-trip checks, and an
-independent count of the solutions of a pose by damped Newton on the pose equations from many
-starts.
+"""Shared, solver-independent checks for the closed-form family solvers (offset wrist, spherical
+wrist, three parallel): random arms of each family built from its definition, FK errors and
+round-trip checks, an independent count of the solutions of a pose by damped Newton on the pose
+equations from many starts, and the offset-wrist arm's wrist centre and reach bounds.
 
 Nothing here calls inverse kinematics: arms are assembled with ``Robot.from_poe`` from axes and
 points chosen here, poses come from ``Robot.fk`` (tested against D-H chains in test_robot.py), and
@@ -17,10 +17,11 @@ from typing import Any
 
 import numpy as np
 
-from screwik import lie
+from screwik import catalog, classify, lie
+from screwik.families import Family
 from screwik.robot import Robot
 from screwik.solutions import IKSolutions
-from screwik.tolerances import FK_CHECK_RTOL
+from screwik.tolerances import FK_CHECK_RTOL, NEAR_FAMILY_RTOL
 
 #: The generating joints against a solution (rad): round-off in a joint grows like ε / (distance
 #: from a singularity); the seeded round trips stay below 1e-9.
@@ -64,12 +65,20 @@ def joint_distance(solutions: np.ndarray, q: np.ndarray) -> np.ndarray:
     return np.where(np.isnan(d), np.inf, d)
 
 
+def joint_fk_errors(robot: Robot, q: np.ndarray, T: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Position error / length_scale and rotation error (rad) of fk(q), q (..., 6), against T
+    (..., 4, 4): two arrays of shape (...)."""
+    pos, ang = lie.pose_error(robot.fk(q), T)
+    return np.asarray(pos) / robot.length_scale, np.asarray(ang)
+
+
 def fk_errors(robot: Robot, sol: IKSolutions, T: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Position error / length_scale and rotation error (rad) of every slot; inf where invalid."""
+    """Position error / length_scale and rotation error (rad) of every slot of ``sol`` (..., K)
+    against T (..., 4, 4); inf where invalid."""
     q = np.where(sol.valid[..., None], sol.q, 0.0)
-    pos, ang = lie.pose_error(robot.fk(q), T[..., None, :, :])
+    pos, ang = joint_fk_errors(robot, q, T[..., None, :, :])
     return (
-        np.where(sol.valid, pos / robot.length_scale, np.inf),
+        np.where(sol.valid, pos, np.inf),
         np.where(sol.valid, ang, np.inf),
     )
 
@@ -288,6 +297,193 @@ def check_unit_independence(
     np.testing.assert_array_equal(a.valid, b.valid)
     np.testing.assert_array_equal(a.least_squares, b.least_squares)
     np.testing.assert_allclose(wrap(a.q[a.valid] - b.q[b.valid]), 0.0, atol=1e-9)
+
+
+# ---------------------------------------------------------------------------------------------
+# Round trips of robot.ik on calibrated arms (nearly in a family: the refined path)
+# ---------------------------------------------------------------------------------------------
+
+
+def recovered(q: np.ndarray, sols: IKSolutions) -> np.ndarray:
+    """(n,) bool: the generating joints q (n, 6) are among the exact solutions (MATCH_ATOL)."""
+    return np.any(sols.exact & (joint_distance(sols.q, q) <= MATCH_ATOL), axis=-1)
+
+
+def worst_fk_error(robot: Robot, T: np.ndarray, sols: IKSolutions) -> float:
+    """Largest FK error (position / length_scale, or rotation in rad) over the exact solutions
+    of the poses T (n, 4, 4)."""
+    pos, ang = fk_errors(robot, sols, T)
+    return float(np.where(sols.exact, np.maximum(pos, ang), 0.0).max(initial=0.0))
+
+
+def calibrated(
+    robot: Robot, tilt: float, shift: float, rng: np.random.Generator, axes_tilted: int = 6
+) -> Robot:
+    """The first ``axes_tilted`` axes turned by ``tilt`` rad about a random perpendicular (all
+    six by default; the issue's case tilts one), every point moved by ``shift`` × length_scale
+    in a random direction: a measured arm (built by ``type(robot).from_poe``)."""
+    axes = robot.axes.copy()
+    points = robot.points.copy()
+    order = [2, 0, 1, 3, 4, 5]  # axis 3 first: it breaks "axes 2, 3 (, 4) parallel"
+    for i in order[:axes_tilted]:
+        normal = np.cross(axes[i], rng.normal(size=3))
+        axes[i] = rot(unit(normal), tilt) @ axes[i]
+    for i in range(6):
+        direction = rng.normal(size=3)
+        points[i] = points[i] + shift * robot.length_scale * direction / np.linalg.norm(direction)
+    return type(robot).from_poe(axes, points, robot.home, name=f"{robot.name} calibrated")
+
+
+def check_refined_round_trip(
+    robot: Robot, family: Family, rng: np.random.Generator, n: int
+) -> float:
+    """``robot`` is nearly (not exactly) in ``family``; ``robot.ik`` never refuses it and every
+    exact solution reproduces T on the true model to 1e-9 of reach; the one-pose path agrees
+    with the batch. Returns the fraction of poses whose generating joints are among the exact
+    solutions."""
+    c = classify(robot)
+    assert c.family is family and not c.exact
+    assert c.deviation <= NEAR_FAMILY_RTOL
+    q = rng.uniform(-math.pi, math.pi, (n, 6))
+    T = robot.fk(q)
+    sols = robot.ik(T)
+    assert worst_fk_error(robot, T, sols) <= FK_CHECK_RTOL
+    one = robot.ik(T[7])
+    np.testing.assert_allclose(one.q, sols.q[7], atol=1e-12, equal_nan=True)
+    return float(recovered(q, sols).mean())
+
+
+# ---------------------------------------------------------------------------------------------
+# The offset-wrist family (NIKA-T): random arms, the wrist centre, reach bounds
+# ---------------------------------------------------------------------------------------------
+
+
+def rot_many(k: np.ndarray, thetas: np.ndarray) -> np.ndarray:
+    """Rodrigues rotations (n, 3, 3) about ``k`` by each of ``thetas`` (n,)."""
+    K = hat3(np.asarray(k, dtype=float))
+    s = np.sin(thetas)[:, None, None]
+    c = np.cos(thetas)[:, None, None]
+    return np.eye(3) + s * K + (1.0 - c) * (K @ K)
+
+
+def wrist_centre_in_tool(robot: Robot) -> np.ndarray:
+    """Homogeneous wrist centre in the tool frame, M⁻¹ c (c where axes 4, 5, 6 meet)."""
+    c = lines_meeting_point(robot.points[3:], robot.axes[3:])
+    return np.linalg.solve(robot.home, np.r_[c, 1.0])
+
+
+def offset_wrist_arm(
+    rng: np.random.Generator,
+    *,
+    shoulder: float = 0.2,
+    lateral: float = 0.1,
+    elbow: float = 0.15,
+    antiparallel: bool = False,
+    wrist: str = "orthogonal",
+) -> Robot:
+    """A random arm of the offset-wrist family, built with Robot.from_poe.
+
+    In a local frame: axis 1 = z through the origin, axis 2 = y through (shoulder, *, h)
+    (shoulder offset = common normal along x), axis 3 = ±y (upper arm in the xz plane, random
+    length and lean), wrist centre c at lateral coordinate y = ``lateral`` and forearm offset
+    ``elbow`` along z; wrist axes: "orthogonal" (x, y, x), "aligned" (w6 = −w4 at zero, w5 at 1.2
+    rad from w4: θ5 = 0 is a wrist singularity with θ4 − θ6 fixed) or "random" (three random
+    directions: non-orthogonal). Points are taken anywhere on their axes; the home rotation is
+    random with the tool origin near c; then everything is moved by a random base placement.
+    """
+    x, y, z = np.eye(3)
+    q2 = np.array([shoulder, rng.uniform(-0.3, 0.3), rng.uniform(0.3, 0.7)])
+    q3 = q2 + np.array([rng.uniform(-0.1, 0.1), rng.uniform(-0.3, 0.3), rng.uniform(0.4, 0.8)])
+    c = np.array([q3[0] + rng.uniform(0.4, 0.8), lateral, q3[2] + elbow])
+    w4, w5, w6 = (x, y, x) if wrist == "orthogonal" else wrist_axes(rng, wrist)
+    axes = np.array([z, y, -y if antiparallel else y, w4, w5, w6])
+    points = np.array(
+        [
+            rng.uniform(-1, 1) * z,
+            q2,
+            q3,
+            c + rng.uniform(-1, 1) * w4,
+            c + rng.uniform(-1, 1) * w5,
+            c + rng.uniform(-1, 1) * w6,
+        ]
+    )
+    home = np.eye(4)
+    home[:3, :3] = random_rotation(rng)
+    home[:3, 3] = c + 0.1 * rng.normal(size=3)
+    robot = place(axes, points, home, rng)
+    assert robot.family is Family.OFFSET_WRIST
+    return robot
+
+
+#: Named random offset-wrist arms: the seed and the keyword arguments of offset_wrist_arm.
+OFFSET_WRIST_GEOMETRIES = {
+    "random-orthogonal-wrist": dict(seed=101),
+    "random-antiparallel-skew-wrist": dict(seed=102, antiparallel=True, wrist="random"),
+    "random-no-shoulder-offset-skew-wrist": dict(seed=103, shoulder=0.0, lateral=-0.2,
+                                                 wrist="random"),
+    "random-aligned-nonorthogonal-wrist": dict(seed=104, wrist="aligned", elbow=-0.1),
+    "random-zero-lateral-antiparallel": dict(seed=105, lateral=0.0, elbow=0.0,
+                                             antiparallel=True),
+}  # fmt: skip
+
+
+def offset_wrist_robot(
+    name: str, geometries: dict[str, dict[str, Any]] = OFFSET_WRIST_GEOMETRIES
+) -> Robot:
+    """The random arm ``name`` of ``geometries`` (offset_wrist_arm), else the catalog arm."""
+    if name in geometries:
+        kwargs = dict(geometries[name])
+        return offset_wrist_arm(np.random.default_rng(kwargs.pop("seed")), **kwargs)
+    return catalog.load(name)
+
+
+def wrist_on_axis1_joints(robot: Robot) -> np.ndarray:
+    """Joints of the gsk-rb20 with the wrist centre on axis 1: θ3 = 0.4, θ2 by bisection on the
+    wrist centre's x coordinate at θ1 = 0 (FK only; the y coordinate is 0, zero lateral offset)."""
+    c_tool = wrist_centre_in_tool(robot)
+
+    def x_of(t2: float) -> float:
+        return float((robot.fk(np.array([0.0, t2, 0.4, 0.0, 0.0, 0.0])) @ c_tool)[0])
+
+    a, b = -np.pi / 2, 0.0
+    assert x_of(a) < 0.0 < x_of(b)
+    for _ in range(200):
+        m = 0.5 * (a + b)
+        a, b = (m, b) if x_of(m) < 0.0 else (a, m)
+    q = np.array([0.4, 0.5 * (a + b), 0.4, 0.5, 0.8, -0.6])
+    centre = (robot.fk(q) @ c_tool)[:3]
+    assert math.hypot(centre[0], centre[1]) <= 1e-15 * robot.length_scale * 100
+    return q
+
+
+def arm_geometry(robot: Robot) -> tuple[float, float, float]:
+    """(ℓ2, ℓ3, d): distance between axes 2 and 3, distance of the wrist centre from
+    axis 3, lateral offset ω2ᵀ(c − q1), derived here from the axes."""
+    w, p = robot.axes, robot.points
+    c = lines_meeting_point(p[3:], w[3:])
+
+    def off(v: np.ndarray, k: np.ndarray) -> float:
+        return float(np.linalg.norm(v - (v @ k) * k))
+
+    return off(p[2] - p[1], w[1]), off(c - p[2], w[2]), float(w[1] @ (c - p[0]))
+
+
+def branch_distance(robot: Robot, theta1: np.ndarray, p_w: np.ndarray) -> np.ndarray:
+    """The smallest distance from p_w of a wrist centre the arm reaches with joint 1 at θ1.
+
+    With θ1 fixed the wrist centre lies in the plane ω2(θ1)ᵀ(x − q1) = d, at a distance from axis
+    2 in [|ℓ2 − ℓ3|, ℓ2 + ℓ3] (axes 2 ∥ 3). So the distance is √((u − d)² + e²), u the lateral
+    coordinate of p_w and e the excess of its distance ρ from axis 2 over that annulus."""
+    l2, l3, d = arm_geometry(robot)
+    w1, q1, w2, q2 = robot.axes[0], robot.points[0], robot.axes[1], robot.points[1]
+    R = rot_many(w1, np.atleast_1d(theta1))
+    S = q1 + (R @ (q2 - q1))
+    W2 = R @ w2
+    v = p_w - S
+    u = (p_w - q1) @ W2.T
+    rho = np.linalg.norm(v - np.sum(v * W2, axis=-1)[:, None] * W2, axis=-1)
+    excess = np.maximum.reduce([rho - (l2 + l3), abs(l2 - l3) - rho, np.zeros_like(rho)])
+    return np.hypot(u - d, excess)
 
 
 def core_header(name: str) -> Path:

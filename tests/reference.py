@@ -1,15 +1,13 @@
-"""Independent reference computations and shared checks for the tests.
+"""Independent reference computations and shared checks of batched functions for the tests.
 
-The reference formulas import nothing of screwik: they are the textbook formulas the library is
-tested against, written out once. The shared checks at the end (round trips of ``robot.ik``,
-calibrated arms) call the robot under test: its ``fk``, ``ik`` and classification.
+Nothing here imports screwik: the reference formulas are the textbook formulas the library is
+tested against, written out once; the checks take the function under test as an argument. The
+round trips of ``robot.ik`` and the calibrated arms are in tests/closed_form_checks.py.
 """
 
 from __future__ import annotations
 
-import math
 from collections.abc import Callable, Sequence
-from typing import Any
 
 import numpy as np
 import pytest
@@ -175,84 +173,3 @@ def opw_forward(params: dict[str, float], offsets, signs, q: np.ndarray) -> np.n
     T[:3, :3] = R
     T[:3, 3] = c0 + c4 * R[:, 2]
     return T
-
-
-# ---------------------------------------------------------------------------------------------
-# Round trips of robot.ik and calibrated arms
-# ---------------------------------------------------------------------------------------------
-
-#: rad: the generating joints against a solution (see tests/test_offset_wrist.py).
-MATCH_ATOL = 1e-8
-
-
-def wrap(a: np.ndarray) -> np.ndarray:
-    """Angles wrapped to [−π, π)."""
-    return np.mod(np.asarray(a) + np.pi, 2.0 * np.pi) - np.pi
-
-
-def rot(k: np.ndarray, angle: float) -> np.ndarray:
-    """3x3 rotation by ``angle`` about ``k`` (any length): Rodrigues, written out (Murray, Li and
-    Sastry eq. (2.14))."""
-    k = np.asarray(k, dtype=float) / np.linalg.norm(k)
-    K = np.array([[0.0, -k[2], k[1]], [k[2], 0.0, -k[0]], [-k[1], k[0], 0.0]])
-    return np.eye(3) + math.sin(angle) * K + (1.0 - math.cos(angle)) * (K @ K)
-
-
-def recovered(robot: Any, q: np.ndarray, sols: Any) -> np.ndarray:
-    """(n,) bool: the generating joints are among the exact solutions (up to 2π)."""
-    d = np.abs(wrap(sols.q - q[:, None, :])).max(axis=-1)
-    return np.any(sols.exact & (d <= MATCH_ATOL), axis=-1)
-
-
-def worst_fk_error(robot: Any, T: np.ndarray, sols: Any) -> float:
-    """Largest FK error over the exact solutions: position / length_scale, or the rotation angle
-    (rad) of R_qᵀ R_T, from its sine and cosine (accurate for tiny angles)."""
-    exact = sols.exact
-    q = sols.q[exact]
-    T_rep = np.broadcast_to(T[:, None], (*exact.shape, 4, 4))[exact]
-    T_q = robot.fk(q)
-    pos = np.linalg.norm(T_q[:, :3, 3] - T_rep[:, :3, 3], axis=-1) / robot.length_scale
-    E = np.swapaxes(T_q[:, :3, :3], -1, -2) @ T_rep[:, :3, :3]
-    skew = np.stack([E[:, 2, 1] - E[:, 1, 2], E[:, 0, 2] - E[:, 2, 0], E[:, 1, 0] - E[:, 0, 1]])
-    angle = np.arctan2(
-        0.5 * np.linalg.norm(skew, axis=0), 0.5 * (np.trace(E, axis1=1, axis2=2) - 1)
-    )
-    return float(max(pos.max(initial=0.0), angle.max(initial=0.0)))
-
-
-def calibrated(
-    robot: Any, tilt: float, shift: float, rng: np.random.Generator, axes_tilted: int = 6
-) -> Any:
-    """The first ``axes_tilted`` axes turned by ``tilt`` rad about a random perpendicular (all
-    six by default; the issue's case tilts one), every point moved by ``shift`` × length_scale
-    in a random direction: a measured arm (built by ``type(robot).from_poe``)."""
-    axes = robot.axes.copy()
-    points = robot.points.copy()
-    order = [2, 0, 1, 3, 4, 5]  # axis 3 first: it breaks "axes 2, 3 (, 4) parallel"
-    for i in order[:axes_tilted]:
-        normal = np.cross(axes[i], rng.normal(size=3))
-        axes[i] = rot(normal, tilt) @ axes[i]
-    for i in range(6):
-        direction = rng.normal(size=3)
-        points[i] = points[i] + shift * robot.length_scale * direction / np.linalg.norm(direction)
-    return type(robot).from_poe(axes, points, robot.home, name=f"{robot.name} calibrated")
-
-
-def check_refined_round_trip(robot: Any, family: Any, rng: np.random.Generator, n: int) -> float:
-    """``robot`` is nearly (not exactly) in ``family``; ``robot.ik`` never refuses it and every
-    exact solution reproduces T on the true model to 1e-9 of reach; the one-pose path agrees
-    with the batch. Returns the fraction of poses whose generating joints are among the exact
-    solutions."""
-    from screwik import classify
-    from screwik.tolerances import FK_CHECK_RTOL, NEAR_FAMILY_RTOL
-
-    c = classify(robot)
-    assert c.family is family and not c.exact
-    assert c.deviation <= NEAR_FAMILY_RTOL
-    q = rng.uniform(-math.pi, math.pi, (n, 6))
-    T = robot.fk(q)
-    sols = robot.ik(T)
-    assert worst_fk_error(robot, T, sols) <= FK_CHECK_RTOL
-    one = robot.ik(T[7])
-    np.testing.assert_allclose(one.q, sols.q[7], atol=1e-12, equal_nan=True)
-    return float(recovered(robot, q, sols).mean())

@@ -16,9 +16,9 @@ import math
 import numpy as np
 import pytest
 
+from closed_form_checks import joint_fk_errors, wrap
 from reference import dh_standard
 from screwik import catalog
-from screwik.lie import pose_error
 from screwik.paper.baselines import (
     PAPER_METHODS,
     DHMethod,
@@ -34,18 +34,8 @@ ARMS = ["gsk-rb20", "puma560"]
 N_POSES = 60
 
 
-def wrapped(d: np.ndarray) -> np.ndarray:
-    return np.mod(d + np.pi, 2.0 * np.pi) - np.pi
-
-
 def random_joints(n: int, seed: int) -> np.ndarray:
     return np.random.default_rng(seed).uniform(-np.pi, np.pi, size=(n, 6))
-
-
-def fk_errors(robot, q: np.ndarray, T: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Position error / length_scale and rotation error (rad) of fk(q) against T."""
-    position, rotation = pose_error(robot.fk(q), T)
-    return np.asarray(position) / robot.length_scale, np.asarray(rotation)
 
 
 @pytest.fixture(scope="module", params=ARMS)
@@ -99,11 +89,12 @@ def test_round_trip_finds_the_generating_joints(arm, method) -> None:
     T = arm.fk(q)
     solutions = method(arm).solve(T)
     assert solutions.q.shape == (N_POSES, 8, 6)
-    distance = np.abs(wrapped(solutions.q - q[:, None, :])).max(axis=-1)
+    distance = np.abs(wrap(solutions.q - q[:, None, :])).max(axis=-1)
     assert np.nanmin(distance, axis=-1).max() < 1e-9  # radians
     exact = solutions.exact
     assert exact.any(axis=-1).all()
-    position, rotation = fk_errors(arm, solutions.q[exact], np.repeat(T, 8, axis=0)[exact.ravel()])
+    T_exact = np.repeat(T, 8, axis=0)[exact.ravel()]
+    position, rotation = joint_fk_errors(arm, solutions.q[exact], T_exact)
     assert position.max() < FK_CHECK_RTOL and rotation.max() < FK_CHECK_RTOL
     # Stated: the worst FK error of an exact solution, relative to the arm's reach.
     assert position.max() < 1e-13 and rotation.max() < 1e-12, (position.max(), rotation.max())
@@ -119,7 +110,7 @@ def test_same_solutions_as_nika_t(arm, method) -> None:
     for k in range(N_POSES):
         a = ours.q[k][ours.exact[k]]
         b = nikat.q[k][nikat.exact[k]]
-        gap = np.abs(wrapped(a[:, None, :] - b[None, :, :])).max(axis=-1)
+        gap = np.abs(wrap(a[:, None, :] - b[None, :, :])).max(axis=-1)
         assert gap.min(axis=1).max() < 1e-9 and gap.min(axis=0).max() < 1e-9
 
 
@@ -130,7 +121,7 @@ def test_the_papers_example(method) -> None:
     q = np.deg2rad([-4.57, 8.88, 17.94, 0.0, 61.88, 37.39])
     solutions = method(robot).solve(robot.fk(q))
     assert solutions.q.shape == (8, 6) and int(solutions.n_exact) == 8
-    assert np.abs(wrapped(solutions.q - q)).max(axis=-1).min() < 1e-12
+    assert np.abs(wrap(solutions.q - q)).max(axis=-1).min() < 1e-12
 
 
 @pytest.mark.parametrize("method", CLOSED_FORM, ids=lambda m: m.name)
@@ -138,7 +129,7 @@ def test_wrist_singularity_takes_theta4_from_the_seed(method) -> None:
     robot = catalog.load("gsk-rb20")
     q = np.array([0.3, 0.2, -0.4, 0.7, 0.0, -0.5])  # θ5 = 0: axes 4 and 6 aligned
     solutions = method(robot).solve(robot.fk(q), seed=q)
-    distance = np.abs(wrapped(solutions.q - q)).max(axis=-1)
+    distance = np.abs(wrap(solutions.q - q)).max(axis=-1)
     branch = int(np.nanargmin(distance))
     assert distance[branch] < 1e-9 and solutions.singular[branch] and solutions.exact[branch]
     # The other elbow and shoulder branches see another wrist orientation: not singular.
@@ -209,8 +200,8 @@ def test_numerical_converges_from_a_nearby_seed(arm) -> None:
     solutions = NumericalIK(arm).solve(T, seed)
     assert solutions.q.shape == (len(q), 1, 6)
     assert not solutions.unconverged.any() and solutions.exact.all()
-    assert np.abs(wrapped(solutions.q[:, 0] - q)).max() < 1e-9
-    position, rotation = fk_errors(arm, solutions.q[:, 0], T)
+    assert np.abs(wrap(solutions.q[:, 0] - q)).max() < 1e-9
+    position, rotation = joint_fk_errors(arm, solutions.q[:, 0], T)
     assert position.max() < 1e-13 and rotation.max() < 1e-13
 
 

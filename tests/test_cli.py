@@ -219,7 +219,8 @@ def test_robots_lists_the_catalog(capsys: pytest.CaptureFixture[str]) -> None:
 
 
 def test_paper_report(capsys: pytest.CaptureFixture[str]) -> None:
-    code, out, err = run(capsys, "paper")
+    # one timing sample: the times are not asserted here (test_paper_report.py checks them)
+    code, out, err = run(capsys, "paper", "--samples", "1")
     assert code == 0, err
     assert "1028.154" in out
     assert "agrees to its printed digits" in out

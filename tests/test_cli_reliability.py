@@ -151,7 +151,7 @@ def urdf_text(draw: st.DrawFn) -> str:
     return URDF_TEXT[: draw(st.integers(0, len(URDF_TEXT)))]
 
 
-FUZZ = settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+FUZZ = settings(deadline=None, suppress_health_check=[HealthCheck.too_slow])
 
 
 @FUZZ
@@ -181,7 +181,7 @@ csv_text = st.lists(st.lists(cells, min_size=0, max_size=8).map(",".join), max_s
 )
 
 
-@settings(max_examples=25, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@settings(deadline=None, suppress_health_check=[HealthCheck.too_slow])
 @given(
     text=st.one_of(csv_text, json_values.map(json.dumps)), suffix=st.sampled_from(["csv", "json"])
 )
@@ -201,7 +201,6 @@ tokens = st.sampled_from(
 )  # fmt: skip
 
 
-@settings(max_examples=100, deadline=None)
 @given(argv=st.lists(tokens, max_size=12))
 def test_fuzzed_arguments(argv: list[str]) -> None:
     code, _, err = run(argv)

@@ -18,9 +18,9 @@ import pytest
 from hypothesis import given
 from hypothesis import strategies as st
 
+from closed_form_checks import fk_errors
 from screwik import Robot, catalog
 from screwik.tolerances import FK_CHECK_RTOL, MAX_DISTANCE_RATIO
-from test_offset_wrist import fk_errors
 
 
 def _calibrated() -> Robot:
@@ -38,15 +38,6 @@ ROBOTS = {
     "gsk-rb20-calibrated": _calibrated,
 }
 _CACHE: dict[str, Robot] = {}
-
-
-def _refusal_scale(robot: Robot) -> float:
-    """The length scale the distance rule is applied with: the robot's own, except on the
-    refined path, where the closed form runs on the ideal model, whose length scale differs
-    when its axis points were moved to the links' common normals (1.35 m against 1.77 m for
-    this calibrated GSK-RB20: reported to the lead)."""
-    ideal = getattr(robot._ik_solver, "ideal_robot", robot)
-    return min(robot.length_scale, ideal.length_scale)
 
 
 def robot_named(name: str) -> Robot:
@@ -92,7 +83,7 @@ def test_accepted_extreme_poses_are_finite_wherever_valid(
     L = robot.length_scale
     T = np.eye(4)
     T[:3, :3] = rotation(np.array(quaternion))
-    distance = min(10.0**log_distance, 0.999 * MAX_DISTANCE_RATIO * _refusal_scale(robot) / L)
+    distance = 10.0**log_distance
     T[:3, 3] = distance * L * np.array(direction) / np.linalg.norm(direction)
     sol = robot.ik(T)
     assert sol.valid.any()
@@ -109,8 +100,7 @@ def test_accepted_extreme_poses_are_finite_wherever_valid(
 def test_poses_beyond_the_distance_ratio_are_refused(name: str, factor: float) -> None:
     robot = robot_named(name)
     T = robot.fk(np.array([0.1, 0.2, 0.3, 0.4, 0.5, 0.6]))
-    scale = max(robot.length_scale, getattr(robot._ik_solver, "ideal_robot", robot).length_scale)
-    T[:3, 3] *= factor * MAX_DISTANCE_RATIO * scale / np.linalg.norm(T[:3, 3])
+    T[:3, 3] *= factor * MAX_DISTANCE_RATIO * robot.length_scale / np.linalg.norm(T[:3, 3])
     with pytest.raises(ValueError, match=r"^T is more than 1e\+06 times the robot's length scale"):
         robot.ik(T)
     batch = np.stack([robot.fk(np.zeros(6)), T])

@@ -13,8 +13,13 @@ import math
 import numpy as np
 import pytest
 
-from closed_form_checks import core_header
-from reference import calibrated, check_refined_round_trip, recovered, worst_fk_error
+from closed_form_checks import (
+    calibrated,
+    check_refined_round_trip,
+    core_header,
+    recovered,
+    worst_fk_error,
+)
 from screwik import catalog, classify
 from screwik.families import Family, family_matches, ideal_model
 from screwik.robot import Robot
@@ -91,7 +96,7 @@ def test_reversed_family_is_recognised_and_solved() -> None:
     q = rng.uniform(-math.pi, math.pi, (300, 6))
     T = rev.fk(q)
     sols = rev.ik(T, seed=q)
-    assert recovered(rev, q, sols).all()
+    assert recovered(q, sols).all()
     assert worst_fk_error(rev, T, sols) <= FK_CHECK_RTOL
     one = rev.ik(T[0], seed=q[0])
     np.testing.assert_array_equal(one.q, sols.q[0])
@@ -153,7 +158,7 @@ def test_calibrated_arm_far_from_ideal_falls_back_to_the_general_solver() -> Non
     assert sols.q.shape == (1000, 16, 6) and robot.n_solutions == 16
     assert catalog.load("gsk-rb20").n_solutions == 8
     assert not sols.unconverged.any()
-    assert recovered(robot, q, sols).mean() >= 0.999
+    assert recovered(q, sols).mean() >= 0.999
 
 
 def test_ideal_model_is_exact_and_close() -> None:

@@ -22,7 +22,7 @@ from collections.abc import Callable
 
 import numpy as np
 import pytest
-from hypothesis import given, settings
+from hypothesis import given
 from hypothesis import strategies as st
 from hypothesis.extra import numpy as hnp
 
@@ -89,7 +89,6 @@ def all_finite_real(*args: object) -> bool:
     return True
 
 
-@settings(max_examples=150)
 @given(q=arrays((6,)))
 def test_fk_and_jacobian(q: object) -> None:
     for method, tail in ((ROBOT.fk, (4, 4)), (ROBOT.jacobian, (6, 6))):
@@ -100,7 +99,6 @@ def test_fk_and_jacobian(q: object) -> None:
             assert finite(arr)
 
 
-@settings(max_examples=150)
 @given(T=arrays((4, 4)), seed=st.one_of(st.none(), arrays((6,))), base=st.booleans())
 def test_ik(T: object, seed: object, base: bool) -> None:
     if base and isinstance(T, np.ndarray) and T.shape[-2:] == (4, 4):  # a valid pose, T's dtype
@@ -138,7 +136,6 @@ LIE = {
 
 
 @pytest.mark.parametrize("name", sorted(LIE))
-@settings(max_examples=60)
 @given(data=st.data())
 def test_lie_poses_subproblems(name: str, data: st.DataObject) -> None:
     func, tails, names = LIE[name]

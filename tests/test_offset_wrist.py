@@ -6,8 +6,8 @@ singular configurations, out-of-reach poses, batching, units, input checks, ``ne
 Reference values are the paper's (Liao et al., section "Numerical example": the joint angles, eq.
 (23), the error bound of eqs. (25)-(26)) or computed here independently of the solver: poses come
 from ``Robot.fk`` (tested against D-H chains in tests/test_robot.py) at known joints, random
-geometries are assembled here from the family's definition, and reach bounds are derived here
-from the geometry (distances between axes) with their own Rodrigues rotation.
+geometries are assembled from the family's definition and reach bounds derived from the geometry
+(distances between axes) with their own Rodrigues rotation, in tests/closed_form_checks.py.
 
 Tolerances:
 
@@ -26,122 +26,30 @@ import numpy as np
 import pytest
 
 from closed_form_checks import (
-    hat3,
+    MATCH_ATOL,
+    OFFSET_WRIST_GEOMETRIES,
+    branch_distance,
+    fk_errors,
     joint_distance,
-    lines_meeting_point,
-    random_rotation,
+    offset_wrist_robot,
     uniform_joints,
     unit,
     wrap,
+    wrist_centre_in_tool,
+    wrist_on_axis1_joints,
 )
 from reference import BATCH_SHAPES
-from screwik import catalog, lie
-from screwik.families import Family
+from screwik import catalog
 from screwik.robot import Robot
 from screwik.solutions import IKSolutions
 from screwik.tolerances import FK_CHECK_RTOL
 
-MATCH_ATOL = 1e-8
 FAMILY_CATALOG = ["gsk-rb20", "puma560", "abb-irb2400", "kuka-kr6-r700-sixx"]
 PAPER_THETA_DEG = np.array([-4.57, 8.88, 17.94, 0.0, 61.88, 37.39])
 
 # ---------------------------------------------------------------------------------------------
 # Independent helpers
 # ---------------------------------------------------------------------------------------------
-
-
-def rot_many(k: np.ndarray, thetas: np.ndarray) -> np.ndarray:
-    K = hat3(np.asarray(k, dtype=float))
-    s = np.sin(thetas)[:, None, None]
-    c = np.cos(thetas)[:, None, None]
-    return np.eye(3) + s * K + (1.0 - c) * (K @ K)
-
-
-def fk_errors(robot: Robot, sol: IKSolutions, T: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Position error / length_scale and rotation error (rad) of every slot; inf where invalid."""
-    q = np.where(sol.valid[..., None], sol.q, 0.0)
-    pos, ang = lie.pose_error(robot.fk(q), T[..., None, :, :])
-    pos = np.where(sol.valid, pos / robot.length_scale, np.inf)
-    ang = np.where(sol.valid, ang, np.inf)
-    return pos, ang
-
-
-def wrist_centre_in_tool(robot: Robot) -> np.ndarray:
-    """Homogeneous wrist centre in the tool frame, M⁻¹ c (c where axes 4, 5, 6 meet)."""
-    c = lines_meeting_point(robot.points[3:], robot.axes[3:])
-    return np.linalg.solve(robot.home, np.r_[c, 1.0])
-
-
-def family_robot(
-    rng: np.random.Generator,
-    *,
-    shoulder: float = 0.2,
-    lateral: float = 0.1,
-    elbow: float = 0.15,
-    antiparallel: bool = False,
-    wrist: str = "orthogonal",
-) -> Robot:
-    """A random arm of the offset-wrist family, built with Robot.from_poe.
-
-    In a local frame: axis 1 = z through the origin, axis 2 = y through (shoulder, *, h)
-    (shoulder offset = common normal along x), axis 3 = ±y (upper arm in the xz plane, random
-    length and lean), wrist centre c at lateral coordinate y = ``lateral`` and forearm offset
-    ``elbow`` along z; wrist axes: "orthogonal" (x, y, x), "aligned" (w6 = −w4 at zero, w5 at 1.2
-    rad from w4: θ5 = 0 is a wrist singularity with θ4 − θ6 fixed) or "random" (three random
-    directions: non-orthogonal). Points are taken anywhere on their axes; the home rotation is
-    random with the tool origin near c; then everything is moved by a random base placement.
-    """
-    x, y, z = np.eye(3)
-    q2 = np.array([shoulder, rng.uniform(-0.3, 0.3), rng.uniform(0.3, 0.7)])
-    q3 = q2 + np.array([rng.uniform(-0.1, 0.1), rng.uniform(-0.3, 0.3), rng.uniform(0.4, 0.8)])
-    c = np.array([q3[0] + rng.uniform(0.4, 0.8), lateral, q3[2] + elbow])
-    if wrist == "orthogonal":
-        w4, w5, w6 = x, y, x
-    elif wrist == "aligned":
-        w4 = unit(rng.normal(size=3))
-        n = unit(np.cross(w4, rng.normal(size=3)))
-        w5 = math.cos(1.2) * w4 + math.sin(1.2) * n
-        w6 = -w4
-    else:
-        w4, w5, w6 = (unit(rng.normal(size=3)) for _ in range(3))
-    axes = np.array([z, y, -y if antiparallel else y, w4, w5, w6])
-    points = np.array(
-        [
-            rng.uniform(-1, 1) * z,
-            q2,
-            q3,
-            c + rng.uniform(-1, 1) * w4,
-            c + rng.uniform(-1, 1) * w5,
-            c + rng.uniform(-1, 1) * w6,
-        ]
-    )
-    home = np.eye(4)
-    home[:3, :3] = random_rotation(rng)
-    home[:3, 3] = c + 0.1 * rng.normal(size=3)
-    G = np.eye(4)
-    G[:3, :3] = random_rotation(rng)
-    G[:3, 3] = rng.normal(size=3)
-    robot = Robot.from_poe(axes @ G[:3, :3].T, points @ G[:3, :3].T + G[:3, 3], G @ home)
-    assert robot.family is Family.OFFSET_WRIST
-    return robot
-
-
-RANDOM_GEOMETRIES = {
-    "random-orthogonal-wrist": dict(seed=101),
-    "random-antiparallel-skew-wrist": dict(seed=102, antiparallel=True, wrist="random"),
-    "random-no-shoulder-offset-skew-wrist": dict(seed=103, shoulder=0.0, lateral=-0.2,
-                                                 wrist="random"),
-    "random-aligned-nonorthogonal-wrist": dict(seed=104, wrist="aligned", elbow=-0.1),
-    "random-zero-lateral-antiparallel": dict(seed=105, lateral=0.0, elbow=0.0,
-                                             antiparallel=True),
-}  # fmt: skip
-
-
-def make_robot(name: str) -> Robot:
-    if name in RANDOM_GEOMETRIES:
-        kwargs = dict(RANDOM_GEOMETRIES[name])
-        return family_robot(np.random.default_rng(kwargs.pop("seed")), **kwargs)
-    return catalog.load(name)
 
 
 def paper_robot_and_pose() -> tuple[Robot, np.ndarray, np.ndarray]:
@@ -201,13 +109,13 @@ def test_paper_example_eight_exact_solutions() -> None:
 # Seeded round trips
 # ---------------------------------------------------------------------------------------------
 
-ROUND_TRIP_ROBOTS = FAMILY_CATALOG + list(RANDOM_GEOMETRIES)
+ROUND_TRIP_ROBOTS = FAMILY_CATALOG + list(OFFSET_WRIST_GEOMETRIES)
 N_POSES = 2000
 
 
 @pytest.fixture(scope="module", params=ROUND_TRIP_ROBOTS)
 def round_trip(request: pytest.FixtureRequest) -> tuple[Robot, np.ndarray, np.ndarray, IKSolutions]:
-    robot = make_robot(request.param)
+    robot = offset_wrist_robot(request.param)
     rng = np.random.default_rng(2024 + ROUND_TRIP_ROBOTS.index(request.param))
     q = uniform_joints(rng, N_POSES)
     T = robot.fk(q)
@@ -271,7 +179,7 @@ WRIST_CASES = [("gsk-rb20", 1.0), ("random-aligned-nonorthogonal-wrist", -1.0)]
 @pytest.mark.parametrize("theta5", SWEEP_T5, ids=str)
 @pytest.mark.parametrize(("name", "sign"), WRIST_CASES)
 def test_wrist_singularity_sweep(name: str, sign: float, theta5: float, seed4: float) -> None:
-    robot = make_robot(name)
+    robot = offset_wrist_robot(name)
     q = np.array([0.3, -0.4, 0.5, 0.7, theta5, -1.2])
     T = robot.fk(q)
     seed = None if seed4 is None else np.array([0.0, 0.0, 0.0, seed4, 0.0, 0.0])
@@ -299,28 +207,9 @@ def test_wrist_singularity_sweep(name: str, sign: float, theta5: float, seed4: f
 # ---------------------------------------------------------------------------------------------
 
 
-def _wrist_on_axis1_joints(robot: Robot) -> np.ndarray:
-    """Joints of the gsk-rb20 with the wrist centre on axis 1: θ3 = 0.4, θ2 by bisection on the
-    wrist centre's x coordinate at θ1 = 0 (FK only; the y coordinate is 0, zero lateral offset)."""
-    c_tool = wrist_centre_in_tool(robot)
-
-    def x_of(t2: float) -> float:
-        return float((robot.fk(np.array([0.0, t2, 0.4, 0.0, 0.0, 0.0])) @ c_tool)[0])
-
-    a, b = -np.pi / 2, 0.0
-    assert x_of(a) < 0.0 < x_of(b)
-    for _ in range(200):
-        m = 0.5 * (a + b)
-        a, b = (m, b) if x_of(m) < 0.0 else (a, m)
-    q = np.array([0.4, 0.5 * (a + b), 0.4, 0.5, 0.8, -0.6])
-    centre = (robot.fk(q) @ c_tool)[:3]
-    assert math.hypot(centre[0], centre[1]) <= 1e-15 * robot.length_scale * 100
-    return q
-
-
 def test_shoulder_singularity_theta1_from_seed() -> None:
     robot = catalog.load("gsk-rb20")
-    q = _wrist_on_axis1_joints(robot)
+    q = wrist_on_axis1_joints(robot)
     T = robot.fk(q)
     for seed1 in (0.9, None):
         seed = None if seed1 is None else np.array([seed1, 0, 0, 0, 0, 0])
@@ -368,36 +257,6 @@ def test_elbow_stretched_or_folded(theta3: float) -> None:
 # ---------------------------------------------------------------------------------------------
 
 
-def _arm_geometry(robot: Robot) -> tuple[float, float, float]:
-    """(ℓ2, ℓ3, d): distance between axes 2 and 3, distance of the wrist centre from
-    axis 3, lateral offset ω2ᵀ(c − q1), derived here from the axes."""
-    w, p = robot.axes, robot.points
-    c = lines_meeting_point(p[3:], w[3:])
-
-    def off(v: np.ndarray, k: np.ndarray) -> float:
-        return float(np.linalg.norm(v - (v @ k) * k))
-
-    return off(p[2] - p[1], w[1]), off(c - p[2], w[2]), float(w[1] @ (c - p[0]))
-
-
-def _branch_distance(robot: Robot, theta1: np.ndarray, p_w: np.ndarray) -> np.ndarray:
-    """The smallest distance from p_w of a wrist centre the arm reaches with joint 1 at θ1.
-
-    With θ1 fixed the wrist centre lies in the plane ω2(θ1)ᵀ(x − q1) = d, at a distance from axis
-    2 in [|ℓ2 − ℓ3|, ℓ2 + ℓ3] (axes 2 ∥ 3). So the distance is √((u − d)² + e²), u the lateral
-    coordinate of p_w and e the excess of its distance ρ from axis 2 over that annulus."""
-    l2, l3, d = _arm_geometry(robot)
-    w1, q1, w2, q2 = robot.axes[0], robot.points[0], robot.axes[1], robot.points[1]
-    R = rot_many(w1, np.atleast_1d(theta1))
-    S = q1 + (R @ (q2 - q1))
-    W2 = R @ w2
-    v = p_w - S
-    u = (p_w - q1) @ W2.T
-    rho = np.linalg.norm(v - np.sum(v * W2, axis=-1)[:, None] * W2, axis=-1)
-    excess = np.maximum.reduce([rho - (l2 + l3), abs(l2 - l3) - rho, np.zeros_like(rho)])
-    return np.hypot(u - d, excess)
-
-
 def _far_pose(robot: Robot) -> np.ndarray:
     T = robot.fk(np.array([0.3, 0.2, 0.1, 0.4, 0.5, 0.6]))
     T[:3, 3] = robot.points[0] + 6.0 * robot.length_scale * unit(np.array([0.6, -0.3, 0.5]))
@@ -427,7 +286,7 @@ OUT_OF_REACH_IDS = ["gsk-far", "abb-far", "puma-far", "random-lateral-far", "pum
 def test_out_of_reach_least_squares_branch_closest(name: str, make_pose) -> None:
     """Every valid slot is least squares and finite, duplicates are NaN and invalid, and each
     slot's wrist centre is as near to the target's as its branch (its θ1) allows."""
-    robot = make_robot(name)
+    robot = offset_wrist_robot(name)
     T = make_pose(robot)
     sol = robot.ik(T)
     assert sol.valid.any()
@@ -438,7 +297,7 @@ def test_out_of_reach_least_squares_branch_closest(name: str, make_pose) -> None
     p_w = (T @ c_tool)[:3]
     reached = (robot.fk(sol.q[sol.valid]) @ c_tool)[:, :3]
     dist = np.linalg.norm(reached - p_w, axis=-1)
-    bound = _branch_distance(robot, sol.q[sol.valid, 0], p_w)
+    bound = branch_distance(robot, sol.q[sol.valid, 0], p_w)
     np.testing.assert_allclose(dist, bound, rtol=0, atol=FK_CHECK_RTOL * robot.length_scale)
 
 
@@ -448,14 +307,14 @@ def test_out_of_reach_wrist_centre_as_near_as_the_arm_can_get(name: str, make_po
     over θ1 (dense grid, 200001 points; a grid minimum is never below the true one) of the branch
     distance. For an arm with a lateral offset (Puma) the lateral equation fixes θ1 and the
     result can be farther than the arm can get."""
-    robot = make_robot(name)
+    robot = offset_wrist_robot(name)
     T = make_pose(robot)
     sol = robot.ik(T)
     c_tool = wrist_centre_in_tool(robot)
     p_w = (T @ c_tool)[:3]
     reached = (robot.fk(sol.q[sol.valid]) @ c_tool)[:, :3]
     best = float(np.linalg.norm(reached - p_w, axis=-1).min())
-    bound = float(_branch_distance(robot, np.linspace(-np.pi, np.pi, 200001), p_w).min())
+    bound = float(branch_distance(robot, np.linspace(-np.pi, np.pi, 200001), p_w).min())
     assert best <= bound + FK_CHECK_RTOL * robot.length_scale, (
         f"{name}: nearest wrist centre {best:.9f} vs reach bound {bound:.9f} "
         f"(excess {best - bound:.3g} {'m' if robot.name else 'units'})"
@@ -533,7 +392,7 @@ def test_unit_independence_millimetres() -> None:
     q = uniform_joints(rng, 300)
     q[:20, 4] = 0.0
     q[20, 4] = 1e-11
-    q[21] = _wrist_on_axis1_joints(metres)
+    q[21] = wrist_on_axis1_joints(metres)
     q[22, 2] = math.atan2(-0.730, 0.192)
     T = metres.fk(q)
     T[23, :3, 3] *= 10.0  # out of reach

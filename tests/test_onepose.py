@@ -73,7 +73,7 @@ def test_c_call_equals_python_face_and_batch(name: str) -> None:
     robot = catalog.load(name)
     python_face = _python_face(name)
     cases = _poses(robot, rng)
-    checked = 0
+    seen = np.zeros(3, dtype=bool)  # the cases reach: an exact, a least-squares, a singular slot
     for T, seed in cases:
         c_call = robot.ik(T, seed)
         face = python_face(T, seed)
@@ -82,8 +82,8 @@ def test_c_call_equals_python_face_and_batch(name: str) -> None:
         assert np.array_equal(c_call.q, batch.q[0], equal_nan=True)
         assert np.array_equal(c_call._flags, batch._flags[:, 0])
         assert c_call.input_rotation_error == batch.input_rotation_error[0]
-        checked += 1
-    assert checked == len(cases)
+        seen |= [c_call.exact.any(), c_call.least_squares.any(), c_call.singular.any()]
+    assert seen.all(), seen  # else the comparison never met one of the three kinds of answer
     # And in one batch large enough for the threads of the batch driver (PARALLEL_MIN).
     repeats = -(-_base.PARALLEL_MIN // len(cases))
     poses = np.stack([T for T, _ in cases] * repeats)

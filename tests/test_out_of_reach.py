@@ -25,10 +25,9 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from screwik import catalog
+from closed_form_checks import branch_distance, offset_wrist_robot, unit, wrist_centre_in_tool
 from screwik.robot import Robot
 from screwik.tolerances import FK_CHECK_RTOL
-from test_offset_wrist import _branch_distance, family_robot, unit, wrist_centre_in_tool
 
 #: Arms with both a shoulder offset and a lateral offset (the issue's case), plus the catalog's
 #: lateral-only (Puma) and shoulder-only (GSK-RB20) arms.
@@ -45,10 +44,7 @@ DISTANCES = [0.05, 0.3, 1.02, 1.3, 4.0]
 
 
 def make(name: str) -> Robot:
-    if name in ARMS:
-        kwargs = dict(ARMS[name])
-        return family_robot(np.random.default_rng(kwargs.pop("seed")), **kwargs)
-    return catalog.load(name)
+    return offset_wrist_robot(name, ARMS)
 
 
 def wrist_centres(robot: Robot, q123: np.ndarray, c_tool: np.ndarray) -> np.ndarray:
@@ -137,7 +133,7 @@ def test_least_squares_wrist_centre_is_the_closest(name: str) -> None:
 @pytest.mark.parametrize("name", list(ARMS))
 def test_each_least_squares_slot_is_a_local_minimum_over_theta1(name: str) -> None:
     """Every least-squares slot's θ1 is a local minimum of its branch's distance (the distance
-    with θ1 fixed is computed independently, tests/test_offset_wrist._branch_distance), and
+    with θ1 fixed is computed independently, tests/closed_form_checks.branch_distance), and
     its wrist centre is at that distance."""
     robot = make(name)
     c_tool = wrist_centre_in_tool(robot)
@@ -150,7 +146,7 @@ def test_each_least_squares_slot_is_a_local_minimum_over_theta1(name: str) -> No
         ls = sol.valid & sol.least_squares
         for k in np.flatnonzero(ls):
             theta1 = sol.q[k, 0]
-            here, left, right = _branch_distance(robot, theta1 + np.array([0.0, -1e-4, 1e-4]), p_w)
+            here, left, right = branch_distance(robot, theta1 + np.array([0.0, -1e-4, 1e-4]), p_w)
             assert here <= min(left, right) + 1e-12 * L, (name, distance, k)
             reached = wrist_centres(robot, sol.q[k, :3], c_tool)
             assert abs(np.linalg.norm(reached - p_w) - here) <= FK_CHECK_RTOL * L

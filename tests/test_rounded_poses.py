@@ -30,11 +30,11 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
+from closed_form_checks import fk_errors, joint_distance, offset_wrist_arm
 from screwik import catalog
 from screwik.robot import Robot
 from screwik.solvers.reversed import reversed_robot
 from screwik.tolerances import FK_CHECK_RTOL
-from test_offset_wrist import family_robot, fk_errors, joint_distance
 
 N_POSES = 1500
 ARMS = [
@@ -52,7 +52,7 @@ def make(name: str) -> Robot:
     if name == "gsk-rb20-mm":
         return catalog.load("gsk-rb20").in_unit("mm")
     if name == "random-both-offsets":
-        return family_robot(np.random.default_rng(31), shoulder=0.2, lateral=0.12)
+        return offset_wrist_arm(np.random.default_rng(31), shoulder=0.2, lateral=0.12)
     if name == "gsk-rb20-reversed":  # in the family read backwards: the reversed solver's path
         return reversed_robot(catalog.load("gsk-rb20"))
     return catalog.load(name)

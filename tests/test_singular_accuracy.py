@@ -26,16 +26,16 @@ import math
 import numpy as np
 import pytest
 
+from closed_form_checks import (
+    fk_errors,
+    offset_wrist_robot,
+    unit,
+    wrap,
+    wrist_on_axis1_joints,
+)
 from screwik import catalog
 from screwik.robot import Robot
 from screwik.tolerances import SINGULAR_RTOL, SOLVE_RTOL
-from test_offset_wrist import (
-    _wrist_on_axis1_joints,
-    fk_errors,
-    make_robot,
-    unit,
-    wrap,
-)
 
 K = [*range(1, 16), None]  # None: exactly at the singularity
 ROUND_OFF = 1e-14
@@ -58,7 +58,7 @@ def test_wrist_sweep(name: str, k: int | None) -> None:
     """θ5 = ±10^-k (0 for None) with random other joints, and a seed for θ4: the bound holds,
     the generating arm (θ1..θ3) is among the exact solutions, and at θ5 = 0 every returned
     solution of the generating arm is exact with the seed's θ4."""
-    robot = make_robot(name)
+    robot = offset_wrist_robot(name)
     rng = np.random.default_rng(40 + (k or 0))
     q = np.pi - rng.uniform(0.0, 2.0 * np.pi, (64, 6))
     q[:, 4] = 0.0 if k is None else 10.0**-k * np.where(np.arange(64) % 2, 1.0, -1.0)
@@ -95,7 +95,7 @@ def test_shoulder_sweep(k: int | None) -> None:
     """The GSK-RB20's wrist centre 10^-k × reach from axis 1 (its zero lateral offset puts the
     singularity on the axis): eight exact solutions within the bound."""
     robot = catalog.load("gsk-rb20")
-    q = _wrist_on_axis1_joints(robot)
+    q = wrist_on_axis1_joints(robot)
     for angle in np.linspace(0.0, 2.0 * np.pi, 5)[:-1]:
         T = robot.fk(q)
         if k is not None:
@@ -138,7 +138,7 @@ def test_elbow_sweep(pose: str, k: int | None, sign: float) -> None:
 def test_far_from_singularities_is_round_off_by_direction() -> None:
     """A sanity check of the helper: a wrist centre moved far from axis 1 is not singular."""
     robot = catalog.load("gsk-rb20")
-    T = robot.fk(_wrist_on_axis1_joints(robot))
+    T = robot.fk(wrist_on_axis1_joints(robot))
     T[:3, 3] += 0.1 * robot.length_scale * unit(np.array([1.0, 1.0, 0.0]))
     sol = robot.ik(T)
     assert not sol.singular.any()

@@ -26,6 +26,7 @@ import pytest
 from hypothesis import assume, example, given
 from hypothesis import strategies as st
 
+from closed_form_checks import rot, wrap
 from reference import BATCH_SHAPES
 from screwik.subproblems import SubproblemSolution, sp1, sp2, sp3, sp4
 from screwik.tolerances import SOLVE_RTOL
@@ -37,16 +38,6 @@ SWEEP_RTOL = 1e-12
 # ---------------------------------------------------------------------------------------------
 # Independent helpers
 # ---------------------------------------------------------------------------------------------
-
-
-def hat3(k: np.ndarray) -> np.ndarray:
-    return np.array([[0.0, -k[2], k[1]], [k[2], 0.0, -k[0]], [-k[1], k[0], 0.0]])
-
-
-def rot(k: np.ndarray, theta: float) -> np.ndarray:
-    """Rodrigues: rot(k, θ) = I + sin θ K + (1 − cos θ) K² for a unit k."""
-    K = hat3(np.asarray(k, dtype=float))
-    return np.eye(3) + math.sin(theta) * K + (1.0 - math.cos(theta)) * (K @ K)
 
 
 def rotate_many(k: np.ndarray, thetas: np.ndarray, p: np.ndarray) -> np.ndarray:
@@ -719,10 +710,6 @@ from screwik.subproblems import sp5, sp6  # noqa: E402
 NEWTON_STARTS = np.linspace(-math.pi, math.pi, 24, endpoint=False)
 
 
-def wrap_angles(a: np.ndarray) -> np.ndarray:
-    return np.mod(np.asarray(a) + math.pi, 2.0 * math.pi) - math.pi
-
-
 def _dot_rot(h: np.ndarray, k: np.ndarray, p: np.ndarray, theta: np.ndarray) -> np.ndarray:
     """hᵀ rot(k, θ) p for an array of θ, and its derivative in θ."""
     rp = rotate_many(k, np.ravel(theta), p)
@@ -745,7 +732,7 @@ def _cluster(points: np.ndarray, gap: float) -> np.ndarray:
     """Distinct rows of ``points`` (angles), two rows equal when every wrapped difference ≤ gap."""
     distinct: list[np.ndarray] = []
     for x in points:
-        if all(np.abs(wrap_angles(x - y)).max() > gap for y in distinct):
+        if all(np.abs(wrap(x - y)).max() > gap for y in distinct):
             distinct.append(x)
     return np.array(distinct).reshape(-1, points.shape[-1])
 
@@ -762,7 +749,7 @@ def newton_solutions(residual, n_angles: int, size: float) -> tuple[np.ndarray, 
         ok = np.abs(np.linalg.det(Jm)) > 1e-14 * np.linalg.norm(Jm, axis=(-2, -1)) ** 2
         step = np.zeros_like(x)
         step[:, ok] = -np.linalg.solve(Jm[ok], Fm[ok])[..., 0].T
-        x = wrap_angles(x + step)
+        x = wrap(x + step)
     F, J = residual(*x)
     converged = np.abs(F).max(axis=0) <= 1e-12 * size
     sols = _cluster(x[:, converged].T, 1e-6)
@@ -814,7 +801,7 @@ def check_sp6_exact(h, k, p, d, s: SubproblemSolution, generating: np.ndarray | 
         F, J = sp6_equations(h, k, p, d, np.array([generating[0]]), np.array([generating[1]]))
         cond = abs(np.linalg.det(J[:, :, 0])) / np.linalg.norm(J[:, :, 0]) ** 2
         if cond >= 1e-3:
-            assert np.abs(wrap_angles(got - generating)).max(axis=1).min() <= ANGLE_ATOL, (
+            assert np.abs(wrap(got - generating)).max(axis=1).min() <= ANGLE_ATOL, (
                 got,
                 generating,
             )
@@ -892,7 +879,7 @@ def test_sp6_angle_dropping_out_is_infinite() -> None:
     assert s.infinite and not s.least_squares
     assert np.all(s.theta[: int(s.count), 0] == 0.0)
     check_sp6_exact(h, k, p, d, s, None)
-    assert np.abs(wrap_angles(s.theta[: int(s.count), 1] - t[1])).min() <= ANGLE_ATOL
+    assert np.abs(wrap(s.theta[: int(s.count), 1] - t[1])).min() <= ANGLE_ATOL
     d[1] += 5.0 * sp6_size(h, p, d)  # now no θ2 solves both: least squares, still infinite
     s = sp6(h, k, p, d)
     assert s.infinite and s.least_squares and int(s.count) == 1
@@ -972,7 +959,7 @@ def test_sp6_tangent_solution_is_exact_and_doubled() -> None:
         assert abs(np.linalg.det(J[:, :, 0])) <= 1e-12 * np.linalg.norm(J) ** 2
         s = sp6(h, k, p, d)
         check_sp6_exact(h, k, p, d, s, None)
-        near = np.abs(wrap_angles(s.theta[: int(s.count)] - t)).max(axis=1) <= 1e-6
+        near = np.abs(wrap(s.theta[: int(s.count)] - t)).max(axis=1) <= 1e-6
         assert near.sum() >= 2, (s.theta, t)
         done += 1
     assert done >= 10
@@ -1069,7 +1056,7 @@ def check_sp5_exact(args: list, s: SubproblemSolution, generating: np.ndarray | 
         _, J = sp5_equations(*args, np.array([g[0]]), np.array([g[1]]), np.array([g[2]]))
         J = J[:, :, 0]
         if abs(np.linalg.det(J)) >= 1e-3 * np.linalg.norm(J) ** 3:
-            assert np.abs(wrap_angles(got - g)).max(axis=1).min() <= ANGLE_ATOL, (got, g)
+            assert np.abs(wrap(got - g)).max(axis=1).min() <= ANGLE_ATOL, (got, g)
 
 
 def test_sp5_exact_random_instances_and_counts() -> None:
@@ -1103,7 +1090,7 @@ def _newton_sp5(args: list, size: float) -> tuple[np.ndarray, float]:
         ok = np.abs(np.linalg.det(Jm)) > 1e-14 * np.linalg.norm(Jm, axis=(-2, -1)) ** 3
         step = np.zeros_like(x)
         step[:, ok] = -np.linalg.solve(Jm[ok], F.T[ok][..., None])[..., 0].T
-        x = wrap_angles(x + step)
+        x = wrap(x + step)
     F, _ = sp5_equations(*args, *x)
     sols = _cluster(x[:, np.abs(F).max(axis=0) <= 1e-12 * size].T, 1e-6)
     if sols.size == 0:
@@ -1204,7 +1191,7 @@ def test_sp5_free_angles() -> None:
     assert s.infinite
     check_sp5_exact([p0, p1, p2, p3, k1, k2, k3], s, None)
     assert np.all(s.theta[: int(s.count), 0] == 0.0)
-    assert np.abs(wrap_angles(s.theta[: int(s.count), 1:] - t[1:])).max(axis=1).min() <= 1e-8
+    assert np.abs(wrap(s.theta[: int(s.count), 1:] - t[1:])).max(axis=1).min() <= 1e-8
     p3 = -0.5 * k3
     p0 = rot(k2, t[1]) @ (p2 + p3) - rot(k1, t[0]) @ p1
     s = sp5(p0, p1, p2, p3, k1, k2, k3)

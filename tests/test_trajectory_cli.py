@@ -241,7 +241,7 @@ def test_paper_report_has_the_trajectory_section(capsys: pytest.CaptureFixture[s
     assert "55 points" in text and "solved: 55 of 55 exactly" in text
     assert "branch changes 0" in text and "166.02 ms" in text
     assert "-4.57 8.88 17.93" in text  # pose 3 is the paper's example (z typo aside)
-    code = main(["paper"])
+    code = main(["paper", "--samples", "1"])  # one timing sample: no time is asserted here
     assert code == 0 and "pick-and-place trajectory" in capsys.readouterr().out
 
 

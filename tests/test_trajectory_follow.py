@@ -209,13 +209,8 @@ def test_long_paths_are_solved_in_chunks_under_a_progress_bar(
     chunked = follow(gsk, samples, start=np.zeros(6), progress=True)
     np.testing.assert_array_equal(chunked.q, plain.q)
     np.testing.assert_array_equal(chunked.slot, plain.slot)
-    try:
-        import tqdm  # noqa: F401
-
-        err = capsys.readouterr().err
-        assert "IK:" in err and "/55" in err  # the bar was shown (and cleared: leave=False)
-    except ImportError:
-        pass
+    err = capsys.readouterr().err  # tqdm is in the test extra: the bar must have been drawn
+    assert "IK:" in err and "/55" in err  # the bar was shown (and cleared: leave=False)
     real_import = builtins.__import__
 
     def no_tqdm(name: str, *args: object, **kwargs: object) -> object:

@@ -28,17 +28,19 @@ import math
 import numpy as np
 import pytest
 
-from closed_form_checks import joint_distance, random_rotation, unit
-from reference import (
-    BATCH_SHAPES,
+from closed_form_checks import (
     MATCH_ATOL,
     calibrated,
     check_refined_round_trip,
+    joint_distance,
+    random_rotation,
     recovered,
     rot,
+    unit,
     worst_fk_error,
     wrap,
 )
+from reference import BATCH_SHAPES
 from screwik import catalog, classify
 from screwik.catalog.universal_robots import ALPHA, DH
 from screwik.families import Family
@@ -439,7 +441,7 @@ def test_ur5_from_urdf_solves_the_same_poses() -> None:
     a, b = cat.ik(T), urdf.ik(T_baselink_base @ T)
     assert_exact_reproduce(cat, a, T)
     assert_exact_reproduce(urdf, b, T_baselink_base @ T)
-    assert recovered(cat, q, a).all()
+    assert recovered(q, a).all()
     np.testing.assert_array_equal(a._flags, b._flags)
     gap = np.abs(wrap(a.q - b.q)).max(axis=-1)[a.valid]
     assert gap.max() <= 1e-5 and np.median(gap) <= 1e-8, (gap.max(), np.median(gap))
@@ -467,7 +469,7 @@ def test_reversed_ur5_through_robot_ik() -> None:
     q = rng.uniform(-np.pi, np.pi, (300, 6))
     T = rev.fk(q)
     sols = rev.ik(T)
-    assert recovered(rev, q, sols).all()
+    assert recovered(q, sols).all()
     assert worst_fk_error(rev, T, sols) <= FK_CHECK_RTOL
 
 

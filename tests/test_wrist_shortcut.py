@@ -11,13 +11,19 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from closed_form_checks import fk_errors, joint_distance, spherical_wrist_arm, uniform_joints, wrap
+from closed_form_checks import (
+    fk_errors,
+    joint_distance,
+    offset_wrist_robot,
+    spherical_wrist_arm,
+    uniform_joints,
+    wrap,
+)
 from screwik import catalog
 from screwik.robot import Robot
 from screwik.solvers import offset_wrist, spherical_wrist
 from screwik.solvers._slots import field_offsets
 from screwik.solvers._wrist import orthogonal_sign
-from test_offset_wrist import make_robot
 
 X, Y, Z = np.eye(3)
 
@@ -35,8 +41,9 @@ def test_orthogonal_sign() -> None:
 
 
 def _antiparallel_wrist_arm() -> Robot:
-    """The random offset-wrist arm of test_offset_wrist with axis 6 reversed: ω6 = −ω4."""
-    base = make_robot("random-orthogonal-wrist")
+    """The offset-wrist arm random-orthogonal-wrist (closed_form_checks) with axis 6 reversed:
+    ω6 = −ω4."""
+    base = offset_wrist_robot("random-orthogonal-wrist")
     axes = base.axes.copy()
     axes[5] = -axes[5]
     return Robot.from_poe(axes, base.points, base.home)
