@@ -14,10 +14,13 @@ computed at import time.
 from __future__ import annotations
 
 from . import catalog, lie, poses, subproblems, tolerances
+from ._parallel import num_threads, set_num_threads
 from .families import Family, classify
 from .robot import Robot
 from .solutions import IKSolutions
 
+#: The one version source: pyproject.toml reads this literal at build time (setuptools
+#: ``attr:``, without importing the package), and ``screwik --version`` prints it.
 __version__ = "0.1.0"
 
 __all__ = [
@@ -28,7 +31,9 @@ __all__ = [
     "catalog",
     "classify",
     "lie",
+    "num_threads",
     "poses",
+    "set_num_threads",
     "subproblems",
     "tolerances",
 ]
