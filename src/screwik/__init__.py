@@ -15,6 +15,7 @@ from __future__ import annotations
 
 from . import catalog, lie, poses, subproblems, tolerances
 from ._parallel import num_threads, set_num_threads
+from ._target import PoseError
 from .families import Family, classify
 from .robot import Robot
 from .solutions import IKSolutions
@@ -26,6 +27,7 @@ __version__ = "0.1.0"
 __all__ = [
     "Family",
     "IKSolutions",
+    "PoseError",
     "Robot",
     "__version__",
     "catalog",

@@ -87,7 +87,7 @@ static inline void close_slots(slots out)
         slots out = {q, sines, flags, 8};                                                      \
         solve_pose(P, t.R, t.p, seed, out);                                                    \
         angles_from_cos_sin(q, sines, 8 * 6);                                                  \
-        return t.deviation;                                                                    \
+        return t.rotation_error;                                                               \
     }
 
 /* The root of θ + π. */
