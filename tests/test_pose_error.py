@@ -19,7 +19,7 @@ import numpy as np
 import pytest
 
 import screwik
-from reference import calibrated
+from closed_form_checks import calibrated
 from screwik import PoseError, catalog
 from screwik._target import NOT_FINITE, NOT_ROTATION, STATUS_MESSAGES, TOO_FAR
 from screwik.solvers import refined
