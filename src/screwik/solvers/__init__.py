@@ -64,9 +64,8 @@ def _build(robot: Robot, match: Classification) -> Solver:
     solver: Solver = ReversedSolver(model, make) if match.reversed else make(model)
     if match.exact:
         return solver
-    general = _SOLVERS.get(Family.GENERAL)
-    fallback = None if general is None else (lambda: general(robot))
-    return RefinedSolver(robot, model, solver, match.family_distance, fallback)
+    general = _SOLVERS[Family.GENERAL]
+    return RefinedSolver(robot, model, solver, match.family_distance, lambda: general(robot))
 
 
 def _first_solver(robot: Robot) -> tuple[Solver | None, list[str]]:

@@ -156,6 +156,8 @@ class RefinedSolver:
         (:attr:`~screwik.families.Classification.family_distance`):
         a least-squares branch that misses the pose by more than ``REACH_GAP_FACTOR`` times
         this is out of the true model's reach too, and is not searched.
+    fallback : callable
+        Builds the general solver of the true model (called on the first pose in doubt).
     """
 
     def __init__(
@@ -164,15 +166,15 @@ class RefinedSolver:
         ideal_robot: Robot,
         ideal_solver: Solver,
         family_distance: float,
-        fallback: Callable[[], Solver] | None = None,
+        fallback: Callable[[], Solver],
     ) -> None:
         self.robot = robot
         self.ideal_robot = ideal_robot
         self.inner = ideal_solver
-        # With a general solver to fall back on, the true model's solutions beyond the family's
-        # branches (near a singularity a calibrated arm can have 10) get slots of their own.
+        # The true model's solutions beyond the family's branches (near a singularity a
+        # calibrated arm can have 10), found by the general solver, get slots of their own.
         self._family_slots = ideal_solver.n_solutions
-        self.n_solutions = self._family_slots if fallback is None else GENERAL_SLOTS
+        self.n_solutions = GENERAL_SLOTS
         self._params = _pack(robot, REACH_GAP_FACTOR * family_distance)
         self._make_fallback = fallback
         self._fallback: Solver | None = None
@@ -182,7 +184,7 @@ class RefinedSolver:
         T_arr = as_pose_array(T)
         batch = T_arr.shape[:-2]
         n = math.prod(batch)
-        if self._make_fallback is None or n <= CHUNK_POSES:
+        if n <= CHUNK_POSES:
             return self._solve_part(T_arr, seed)
         # A large batch chunk by chunk into the preallocated 16-slot result: the family's
         # 8-slot arrays and their copy then exist for one chunk at a time, not for the batch.
@@ -214,7 +216,7 @@ class RefinedSolver:
 
     def _solve_part(self, T_arr: NDArray[np.float64], seed: ArrayLike | None) -> IKSolutions:
         """:meth:`solve` on one part of a batch (or all of it), T_arr C-contiguous float64."""
-        if T_arr.shape == (4, 4) and self._make_fallback is not None:
+        if T_arr.shape == (4, 4):
             return self._solve_one(T_arr, seed)
         sols = self.inner.solve(T_arr, seed)  # checks T and the seed
         K = self._family_slots
@@ -222,13 +224,12 @@ class RefinedSolver:
         T_flat = T_arr.reshape(-1, 4, 4)
         # The inner solver's result is this call's own: refine it in place.
         q = np.ascontiguousarray(sols.q).reshape(-1, K, 6)
-        q_ideal = q.copy() if self._make_fallback is not None else q
+        q_ideal = q.copy()
         flags = np.ascontiguousarray(sols.flags).reshape(sols.flags.shape[0], -1, K)
         met = np.zeros(q.shape[:2], dtype=np.bool_)
         _refine_many(self._params, T_flat, q, flags, met, batch_threads(q.shape[0]))
         self._compensate(T_flat, q, flags, met)
-        if self._make_fallback is not None:
-            q, flags = self._fall_back(T_flat, q, flags, met, q_ideal)
+        q, flags = self._fall_back(T_flat, q, flags, met, q_ideal)
         K = self.n_solutions
         return sols._with_solutions(
             q.reshape(*batch, K, 6), flags.reshape(flags.shape[0], *batch, K)
@@ -286,7 +287,6 @@ class RefinedSolver:
         poses = np.flatnonzero(doubtful)
         if poses.size == 0:
             return q_out, flags_out
-        assert self._make_fallback is not None  # the caller checks
         if self._fallback is None:
             self._fallback = self._make_fallback()
         general = self._fallback.solve(T[poses])
