@@ -198,12 +198,14 @@ class AxisPair:
 
 def axis_pairs(robot: Robot) -> tuple[AxisPair, ...]:
     """Every pair of joint axes of ``robot``, measured (15 pairs, in order (1, 2), (1, 3), ...)."""
-    w, q, scale = robot.axes, robot.points, robot.length_scale
+    w, points, scale = robot.axes, robot.points, robot.length_scale
     pairs = []
     for i, j in combinations(range(6), 2):
         cos_angle = min(1.0, abs(float(w[i] @ w[j])))
         angle = float(np.arctan2(_sin_angle(w[i], w[j]), cos_angle))
-        pairs.append(AxisPair((i + 1, j + 1), angle, line_distance(q[i], w[i], q[j], w[j]) / scale))
+        pairs.append(
+            AxisPair((i + 1, j + 1), angle, line_distance(points[i], w[i], points[j], w[j]) / scale)
+        )
     return tuple(pairs)
 
 
@@ -317,7 +319,7 @@ def _numbers(group: Sequence[int]) -> str:
 
 
 def _conditions(robot: Robot, spec: _Spec, reversed_chain: bool) -> tuple[Condition, ...]:
-    w, q, scale = robot.axes, robot.points, robot.length_scale
+    w, points, scale = robot.axes, robot.points, robot.length_scale
     parallel, meet, not_parallel, distinct = _spec_groups(spec, reversed_chain)
     out: list[Condition] = []
     for group in parallel:
@@ -325,21 +327,21 @@ def _conditions(robot: Robot, spec: _Spec, reversed_chain: bool) -> tuple[Condit
         out.append(Condition(f"axes {_numbers(group)} parallel", sine, vanishing=True))
     for group in meet:
         idx = list(group)
-        spread = _spread(q[idx], w[idx], scale)
+        spread = _spread(points[idx], w[idx], scale)
         out.append(Condition(f"axes {_numbers(group)} meet in one point", spread, vanishing=True))
     for i, j in not_parallel:
         sine = _sin_angle(w[i], w[j])
         out.append(Condition(f"axes {i + 1}, {j + 1} not parallel", sine, vanishing=False))
     for i, j in distinct:
-        gap = point_line_distance(q[j], q[i], w[i]) / scale
+        gap = point_line_distance(points[j], points[i], w[i]) / scale
         out.append(Condition(f"axes {i + 1}, {j + 1} distinct lines", gap, vanishing=False))
     for group_index, axis in spec.off_axis:
         idx = list(meet[group_index])
         k = _reverse_index(axis) if reversed_chain else axis
-        if _spread(q[idx], w[idx], scale) == float("inf"):
+        if _spread(points[idx], w[idx], scale) == float("inf"):
             gap = 0.0
         else:
-            gap = point_line_distance(common_point(q[idx], w[idx]), q[k], w[k]) / scale
+            gap = point_line_distance(common_point(points[idx], w[idx]), points[k], w[k]) / scale
         out.append(
             Condition(f"the common point of axes {_numbers(idx)} off axis {k + 1}", gap, False)
         )

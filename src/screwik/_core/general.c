@@ -402,7 +402,7 @@ static int roots_of(const double *P, const double G[4][4], int k, arrangement_ro
     const double *base = P + GENERAL_ARR + 3 * k;
     bool reverse = base[0] > 0.5;
     int shift = (int)base[1], var = (int)base[2];
-    arrange(P + GENERAL_W, P + GENERAL_Q, G, reverse, shift, &ar->S);
+    arrange(P + GENERAL_AXES, P + GENERAL_POINTS, G, reverse, shift, &ar->S);
     build_system(&ar->S, var);
     double a[N_DEGREE + 1], b[N_DEGREE + 1];
     double margin = det_coefficients((const double(*)[12][12])ar->S.Mc, a, b, &ar->big);

@@ -76,7 +76,7 @@ MAX_ARRANGEMENTS = 3  # the arm's list: the best arrangement, then fallbacks
 # reads this tuple (and the two constants above) to write the GENERAL_* offsets of
 # src/screwik/_core/layout.h: keep it a literal tuple of (name, integer expression).
 _FIELDS = (
-    ("chain", CHAIN_SIZE), ("w", 18), ("q", 18), ("M_inv", 16), ("inv_scale", 1),
+    ("chain", CHAIN_SIZE), ("axes", 18), ("points", 18), ("M_inv", 16), ("inv_scale", 1),
     ("n_arr", 1), ("arr", 3 * MAX_ARRANGEMENTS),
 )  # fmt: skip
 
@@ -101,7 +101,7 @@ def _pack(robot: Robot, arrangements: tuple[Arrangement, ...]) -> NDArray[np.flo
     for k, (reverse, shift, var) in enumerate(arrangements):
         arr[3 * k : 3 * k + 3] = (float(reverse), float(shift), float(var))
     values: dict[str, object] = {
-        "chain": pack_chain(robot), "w": robot.axes, "q": robot.points / L, "M_inv": M_inv,
+        "chain": pack_chain(robot), "axes": robot.axes, "points": robot.points / L, "M_inv": M_inv,
         "inv_scale": 1.0 / L, "n_arr": float(len(arrangements)), "arr": arr,
     }  # fmt: skip
     params = pack_fields(_FIELDS, values)
