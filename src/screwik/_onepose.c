@@ -348,6 +348,27 @@ sk_check_array(PyObject *obj, const char *name, int type, int ndim, const npy_in
     return 0;
 }
 
+int
+sk_run_batch(PyObject *n_threads_obj, batch_body body, void *ctx, intptr_t n, intptr_t chunk)
+{
+    Py_ssize_t n_threads = PyLong_AsSsize_t(n_threads_obj);
+    if (n_threads < 1) {
+        if (!PyErr_Occurred()) {
+            PyErr_SetString(PyExc_ValueError, "n_threads must be at least 1");
+        }
+        return -1;
+    }
+    int failed;
+    Py_BEGIN_ALLOW_THREADS
+    failed = run_batch(body, ctx, n, chunk, n_threads);
+    Py_END_ALLOW_THREADS
+    if (failed) {
+        PyErr_SetString(PyExc_RuntimeError, "a batch thread could not be joined");
+        return -1;
+    }
+    return 0;
+}
+
 static PyObject *
 solve_many(PyObject *self, PyObject *const *args, Py_ssize_t nargs)
 {
@@ -400,13 +421,6 @@ solve_many(PyObject *self, PyObject *const *args, Py_ssize_t nargs)
         || sk_check_array(args[7], "status", NPY_INT8, 1, vec_shape, 1) < 0) {
         return NULL;
     }
-    Py_ssize_t n_threads = PyLong_AsSsize_t(args[8]);
-    if (n_threads < 1) {
-        if (!PyErr_Occurred()) {
-            PyErr_SetString(PyExc_ValueError, "n_threads must be at least 1");
-        }
-        return NULL;
-    }
     batch_job job;
     job.kernel = kernel;
     job.params = (const double *)PyArray_DATA((PyArrayObject *)args[1]);
@@ -420,12 +434,7 @@ solve_many(PyObject *self, PyObject *const *args, Py_ssize_t nargs)
     job.flags = (npy_bool *)PyArray_DATA((PyArrayObject *)args[5]);
     job.rotation_error = (double *)PyArray_DATA((PyArrayObject *)args[6]);
     job.status = (npy_int8 *)PyArray_DATA((PyArrayObject *)args[7]);
-    int failed;
-    Py_BEGIN_ALLOW_THREADS
-    failed = run_batch(solve_range, &job, n, CHUNK, n_threads) != 0;
-    Py_END_ALLOW_THREADS
-    if (failed) {
-        PyErr_SetString(PyExc_RuntimeError, "a batch thread could not be joined");
+    if (sk_run_batch(args[8], solve_range, &job, n, CHUNK) < 0) {
         return NULL;
     }
     Py_RETURN_NONE;

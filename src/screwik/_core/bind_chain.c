@@ -128,13 +128,6 @@ chain_batch(PyObject *const *args, Py_ssize_t nargs, const char *name, npy_intp 
     if (check_chain(args[0]) < 0 || sk_check_array(args[1], "q", NPY_DOUBLE, 2, q_shape, 0) < 0) {
         return NULL;
     }
-    Py_ssize_t n_threads = PyLong_AsSsize_t(args[2]);
-    if (n_threads < 1) {
-        if (!PyErr_Occurred()) {
-            PyErr_SetString(PyExc_ValueError, "n_threads must be at least 1");
-        }
-        return NULL;
-    }
     npy_intp n = PyArray_DIM((PyArrayObject *)args[1], 0);
     npy_intp shape[3] = {n, rows, cols};
     PyObject *out = PyArray_SimpleNew(3, shape, NPY_DOUBLE);
@@ -142,13 +135,8 @@ chain_batch(PyObject *const *args, Py_ssize_t nargs, const char *name, npy_intp 
         return NULL;
     }
     chain_job job = {DATA(args[0], const double), DATA(args[1], const double), DATA(out, double)};
-    int failed;
-    Py_BEGIN_ALLOW_THREADS
-    failed = run_batch(body, &job, n, CHAIN_CHUNK, n_threads);
-    Py_END_ALLOW_THREADS
-    if (failed) {
+    if (sk_run_batch(args[2], body, &job, n, CHAIN_CHUNK) < 0) {
         Py_DECREF(out);
-        PyErr_SetString(PyExc_RuntimeError, "a batch thread could not be joined");
         return NULL;
     }
     return out;

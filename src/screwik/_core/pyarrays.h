@@ -13,11 +13,17 @@
 #endif
 #include <numpy/arrayobject.h>
 
+#include "parallel.h"
+
 /* 0 when obj is an ndarray of dtype type (native order), C-contiguous, aligned, writable if
  * asked, with ndim dimensions and the given shape (−1: any length); else −1 with a TypeError or
  * ValueError naming the argument. */
 int sk_check_array(PyObject *obj, const char *name, int type, int ndim, const npy_intp *shape,
                    int writable);
+
+/* Run a batch (parallel.h's run_batch) on the thread count n_threads (a Python int >= 1) with the
+ * GIL released: 0, or −1 with a ValueError (a bad count) or RuntimeError (a thread not joined). */
+int sk_run_batch(PyObject *n_threads, batch_body body, void *ctx, intptr_t n, intptr_t chunk);
 
 /* The binding tables of the other files, added to the module at its creation. */
 extern PyMethodDef SK_SELECTION_METHODS[];

@@ -355,21 +355,9 @@ refine_many(PyObject *self, PyObject *const *args, Py_ssize_t nargs)
         || sk_check_array(args[4], "met", NPY_BOOL, 2, met_shape, 1) < 0) {
         return NULL;
     }
-    Py_ssize_t n_threads = PyLong_AsSsize_t(args[5]);
-    if (n_threads < 1) {
-        if (!PyErr_Occurred()) {
-            PyErr_SetString(PyExc_ValueError, "n_threads must be at least 1");
-        }
-        return NULL;
-    }
     refine_job job = {settings_of(DATA(args[0], const double)), DATA(args[1], const double),
                       DATA(args[2], double), DATA(args[3], bool), DATA(args[4], bool), n, K};
-    int failed;
-    Py_BEGIN_ALLOW_THREADS
-    failed = run_batch(refine_range, &job, n, REFINE_CHUNK, n_threads);
-    Py_END_ALLOW_THREADS
-    if (failed) {
-        PyErr_SetString(PyExc_RuntimeError, "a batch thread could not be joined");
+    if (sk_run_batch(args[5], refine_range, &job, n, REFINE_CHUNK) < 0) {
         return NULL;
     }
     Py_RETURN_NONE;
