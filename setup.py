@@ -98,17 +98,21 @@ def _integer_constants(source: Path, env: dict[str, object]) -> dict[str, object
 FIELD_FAMILIES = ("offset_wrist", "spherical_wrist", "ur_type")
 
 
+def _offsets(fields: object) -> tuple[list[tuple[str, int, int]], int]:
+    """The layout of a ``_FIELDS`` tuple ((name, size), ...): (name, offset, size) of each field
+    in order, and the total size (as ``solvers/_slots.field_offsets`` lays it out)."""
+    out, offset = [], 0
+    for name, size in fields:  # type: ignore[attr-defined]
+        out.append((name, offset, size))
+        offset += size
+    return out, offset
+
+
 def write_fields_header(family: str) -> None:
     """``_core/<family>_fields.h``: the offset of each field of ``_FIELDS`` in the packed vector,
     named as the Python module names it (the field's name in capitals), and the total size."""
-    tree = ast.parse((HERE / "src" / "screwik" / "solvers" / f"{family}.py").read_text())
-    fields = None
-    for node in tree.body:
-        if isinstance(node, ast.Assign) and [getattr(t, "id", None) for t in node.targets] == [
-            "_FIELDS"
-        ]:
-            fields = ast.literal_eval(node.value)
-    if fields is None:
+    env = _integer_constants(HERE / "src" / "screwik" / "solvers" / f"{family}.py", {})
+    if "_FIELDS" not in env:
         raise RuntimeError(f"screwik/solvers/{family}.py has no literal _FIELDS")
     guard = f"SCREWIK_{family.upper()}_FIELDS_H"
     lines = [
@@ -118,11 +122,11 @@ def write_fields_header(family: str) -> None:
         f"#define {guard}",
         "enum {",
     ]
-    offset = 0
-    for name, size in fields:
-        lines.append(f"    {name.upper()} = {offset}, /* {name}: {size} */")
-        offset += size
-    lines += [f"    {family.upper()}_N_PARAMS = {offset}", "};", "#endif"]
+    fields, total = _offsets(env["_FIELDS"])
+    lines += [
+        f"    {name.upper()} = {offset}, /* {name}: {size} */" for name, offset, size in fields
+    ]
+    lines += [f"    {family.upper()}_N_PARAMS = {total}", "};", "#endif"]
     _write_if_changed(CORE / f"{family}_fields.h", "\n".join(lines) + "\n")
 
 
@@ -161,11 +165,9 @@ def write_layout_header() -> None:
         for name, c_name in names.items():
             lines.append(f"#define {prefix}_{c_name} {int(env[name])}")  # type: ignore[call-overload]
         if fields is not None:
-            offset = 0
-            for field, size in env[fields]:  # type: ignore[attr-defined]
-                lines.append(f"#define {prefix}_{field.upper()} {offset}")
-                offset += size
-            lines.append(f"#define {prefix}_N_PARAMS {offset}")
+            offsets, total = _offsets(env[fields])
+            lines += [f"#define {prefix}_{field.upper()} {offset}" for field, offset, _ in offsets]
+            lines.append(f"#define {prefix}_N_PARAMS {total}")
     lines.append("#endif")
     _write_if_changed(CORE / "layout.h", "\n".join(lines) + "\n")
 
